@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.20)
+# C is enabled because Debian's VTK::mpi target needs MPI::MPI_C (see shared stack notes).
+project(thermosed VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(THERMOSED_NATIVE "Tune the kernels for the build machine (-march=native)" ON)
+option(THERMOSED_WITH_RENDER "Build the VTK/OSMesa render side" ON)
+option(THERMOSED_TSAN "Build with ThreadSanitizer" OFF)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+if(THERMOSED_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(THERMOSED_TSAN)
+  add_compile_options(-fsanitize=thread -g)
+  add_link_options(-fsanitize=thread)
+endif()
+
+# Everything under src/ except the program's entry point is one library that the
+# executable, the tests and the benchmarks all link.
+file(GLOB_RECURSE THERMOSED_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+if(NOT THERMOSED_WITH_RENDER)
+  list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/render/.*")
+endif()
+
+add_library(thermosed_core STATIC ${THERMOSED_SOURCES})
+target_include_directories(thermosed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(thermosed_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
+target_compile_definitions(thermosed_core PUBLIC
+  THERMOSED_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  THERMOSED_VERSION="${PROJECT_VERSION}")
+# The kernels want aggressive floating-point vectorisation but keep IEEE semantics
+# (no -ffast-math: NaN detection must keep working).
+set_source_files_properties(${THERMOSED_SOURCES} PROPERTIES COMPILE_OPTIONS "-O3")
+
+if(THERMOSED_WITH_RENDER)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel IOXML IOImage RenderingCore RenderingOpenGL2
+    RenderingContextOpenGL2 ChartsCore ViewsContext2D InteractionStyle
+    RenderingFreeType RenderingAnnotation ImagingCore FiltersSources FiltersCore)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  target_link_libraries(thermosed_core PUBLIC ${VTK_LIBRARIES} PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+  target_compile_definitions(thermosed_core PUBLIC THERMOSED_WITH_RENDER=1)
+endif()
+
+add_executable(thermosed src/app/main.cpp)
+target_link_libraries(thermosed PRIVATE thermosed_core)
+# The OpenGL forwarding symbols (src/render/gl_forward.cpp) must be exported by the
+# executable so that VTK's libraries bind to them instead of glvnd's.
+set_target_properties(thermosed PROPERTIES ENABLE_EXPORTS ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

@@ -1,0 +1,72 @@
+#pragma once
+// The D2Q9 double-distribution lattice (ZH16 Eqs. 1-2): flow populations f, and
+// temperature populations g only when the scene has heat. Lattice units throughout.
+//
+// Storage: structure of arrays on a padded grid with one ghost layer on each side
+// (node (x, y) lives at (y + 1) * stride + (x + 1)); the ghost layer carries the
+// domain boundaries and is where a halo exchange would go in a decomposed run.
+// Streaming is in place (AA pattern): even steps read and write a node's own slots,
+// odd steps read and write its neighbours'.
+#include <cstddef>
+#include <functional>
+#include <memory>
+
+#include "lattice/fields.hpp"
+#include "lattice/lattice_config.hpp"
+
+namespace thermosed {
+
+class Lattice {
+ public:
+  using InitialState = std::function<NodeMoments(int x, int y)>;
+
+  static std::unique_ptr<Lattice> create(const LatticeConfig& config);
+  virtual ~Lattice() = default;
+
+  const LatticeConfig& config() const { return config_; }
+  int nx() const { return config_.nx; }
+  int ny() const { return config_.ny; }
+  int stride() const { return config_.nx + 2; }
+  std::size_t paddedSize() const { return static_cast<std::size_t>(config_.nx + 2) * (config_.ny + 2); }
+  std::size_t nodeIndex(int x, int y) const { return static_cast<std::size_t>(y + 1) * stride() + (x + 1); }
+  long stepsDone() const { return steps_; }
+
+  // Sets every population to the equilibrium of the given state (ZH16 Eq. 2).
+  virtual void initialize(const InitialState& state) = 0;
+  // Fused collide-and-stream plus domain boundaries, `steps` times.
+  virtual void advance(int steps = 1) = 0;
+
+  // Macroscopic moments including the half-step force and source corrections
+  // (physics.md Sec. 2.2-2.3): u = (sum c f + F/2)/rho, T = sum g + G/2.
+  virtual void computeMoments(MacroFields& out, bool with_vorticity = false) const = 0;
+  virtual NodeMoments momentsAt(int x, int y) const = 0;
+  // Batch form for the immersed boundary: moments at padded indices (no ghosts).
+  virtual void gatherMoments(const std::size_t* nodes, std::size_t count, NodeMoments* out) const = 0;
+
+  // Space-varying fields on the padded grid (nullptr unless enabled in the config).
+  double* forceX() { return force_x_.empty() ? nullptr : force_x_.data(); }
+  double* forceY() { return force_y_.empty() ? nullptr : force_y_.data(); }
+  double* heatSource() { return heat_source_.empty() ? nullptr : heat_source_.data(); }
+  const double* forceX() const { return force_x_.empty() ? nullptr : force_x_.data(); }
+  const double* forceY() const { return force_y_.empty() ? nullptr : force_y_.data(); }
+  const double* heatSource() const { return heat_source_.empty() ? nullptr : heat_source_.data(); }
+
+  // Live parameter changes (GUI, sweeps); validated by the caller.
+  void setFlowRelaxation(double tau_f) { config_.tau_f = tau_f; }
+  void setThermalRelaxation(double tau_g) { config_.tau_g = tau_g; }
+  void setBuoyancy(const Eigen::Vector2d& b) { config_.buoyancy = b; }
+  void setBodyForce(const Eigen::Vector2d& f) { config_.body_force = f; }
+
+  // Bytes moved per node update by the kernel (populations only), for roofline figures.
+  double bytesPerNodeUpdate() const;
+  // Scans the populations; returns false and fills `where` if any value is not finite.
+  virtual bool findNonFinite(int& x, int& y) const = 0;
+
+ protected:
+  explicit Lattice(const LatticeConfig& config);
+  LatticeConfig config_;
+  long steps_ = 0;
+  std::vector<double> force_x_, force_y_, heat_source_;
+};
+
+}  // namespace thermosed

@@ -1,0 +1,242 @@
+#include "lattice/lattice_impl.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "lattice/d2q9.hpp"
+
+namespace thermosed {
+
+using namespace d2q9;
+
+Lattice::Lattice(const LatticeConfig& config) : config_(config) {
+  if (config.nx < 1 || config.ny < 1) throw std::invalid_argument("lattice size must be positive");
+  const std::size_t n = paddedSize();
+  if (config.external_force_field) {
+    force_x_.assign(n, 0.0);
+    force_y_.assign(n, 0.0);
+  }
+  if (config.heat_source_field && config.thermal) heat_source_.assign(n, 0.0);
+}
+
+double Lattice::bytesPerNodeUpdate() const {
+  const double bytes = config_.precision == Precision::Double ? 8.0 : 4.0;
+  return 2.0 * Q * bytes * (config_.thermal ? 2.0 : 1.0);
+}
+
+std::unique_ptr<Lattice> Lattice::create(const LatticeConfig& config) {
+  if (config.precision == Precision::Float) return std::make_unique<LatticeImpl<float>>(config);
+  return std::make_unique<LatticeImpl<double>>(config);
+}
+
+template <class Real>
+LatticeImpl<Real>::LatticeImpl(const LatticeConfig& config) : Lattice(config) {
+  const int s = stride();
+  for (int i = 0; i < Q; ++i) offset_[i] = cx[i] + static_cast<std::ptrdiff_t>(cy[i]) * s;
+  f_.assign(Q * paddedSize(), Real(0));
+  if (config.thermal) g_.assign(Q * paddedSize(), Real(0));
+  links_ = buildBoundaryLinks(config.nx, config.ny, config.boundaries, config.thermal, config.reference_temperature);
+}
+
+template <class Real>
+std::size_t LatticeImpl<Real>::incomingSlot(int i, std::size_t n) const {
+  const std::size_t N = paddedSize();
+  if (steps_ % 2 == 0) return static_cast<std::size_t>(i) * N + n;
+  return static_cast<std::size_t>(opposite[i]) * N + n - offset_[i];
+}
+
+template <class Real>
+std::size_t LatticeImpl<Real>::outgoingSlot(int i, std::size_t n) const {
+  // Between steps the value leaving n in direction i is the value its neighbour will read.
+  const std::size_t N = paddedSize();
+  if (steps_ % 2 == 0) return static_cast<std::size_t>(i) * N + n + offset_[i];
+  return static_cast<std::size_t>(opposite[i]) * N + n;
+}
+
+template <class Real>
+void LatticeImpl<Real>::initialize(const InitialState& state) {
+  steps_ = 0;
+  const double T0 = config_.reference_temperature;
+  for (int y = 0; y < ny(); ++y) {
+    for (int x = 0; x < nx(); ++x) {
+      const NodeMoments m = state(x, y);
+      const std::size_t n = nodeIndex(x, y);
+      const double usq = m.ux * m.ux + m.uy * m.uy;
+      for (int i = 0; i < Q; ++i) {
+        const double cu = cx[i] * m.ux + cy[i] * m.uy;
+        const double shape = 3.0 * cu + 4.5 * cu * cu - 1.5 * usq;  // ZH16 Eq. 2
+        f_[i * paddedSize() + n] = static_cast<Real>(w[i] * (m.rho - 1.0) + w[i] * m.rho * shape);
+        if (config_.thermal) g_[i * paddedSize() + n] = static_cast<Real>(w[i] * (m.T - T0) + w[i] * m.T * shape);
+      }
+    }
+  }
+  // The first (even) step reads only a node's own slots; ghosts are filled after it.
+}
+
+template <class Real>
+kernel::Params LatticeImpl<Real>::kernelParams() const {
+  kernel::Params p{};
+  p.nx = nx();
+  p.ny = ny();
+  p.stride = stride();
+  p.n = paddedSize();
+  // TRT: the symmetric rate sets viscosity, the antisymmetric one follows from the magic
+  // parameter Lambda = (tau+ - 1/2)(tau- - 1/2) (Ginzburg 2008). BGK: both equal 1/tau.
+  p.omega_plus_f = 1.0 / config_.tau_f;
+  p.omega_minus_f = p.omega_plus_f;
+  if (config_.collision == Collision::TRT)
+    p.omega_minus_f = 1.0 / (0.5 + config_.trt_magic / (config_.tau_f - 0.5));
+  // Heat: the antisymmetric rate sets the diffusivity (the heat flux is an odd moment).
+  p.omega_minus_g = 1.0 / config_.tau_g;
+  p.omega_plus_g = p.omega_minus_g;
+  if (config_.thermal_collision == Collision::TRT)
+    p.omega_plus_g = 1.0 / (0.5 + config_.thermal_trt_magic / (config_.tau_g - 0.5));
+  p.body_x = config_.body_force.x();
+  p.body_y = config_.body_force.y();
+  p.buoyancy_x = config_.thermal ? config_.buoyancy.x() : 0.0;
+  p.buoyancy_y = config_.thermal ? config_.buoyancy.y() : 0.0;
+  p.T0 = config_.reference_temperature;
+  return p;
+}
+
+namespace {
+
+// Picks the kernel instantiation for the features this scene actually has.
+template <class Real, bool Odd>
+void dispatch(Real* f, Real* g, const double* fx, const double* fy, const double* heat, const kernel::Params& p) {
+  const bool thermal = g != nullptr, ext = fx != nullptr, src = heat != nullptr;
+  if (thermal) {
+    if (ext && src) kernel::collideStream<Real, Odd, true, true, true>(f, g, fx, fy, heat, p);
+    else if (ext) kernel::collideStream<Real, Odd, true, true, false>(f, g, fx, fy, heat, p);
+    else if (src) kernel::collideStream<Real, Odd, true, false, true>(f, g, fx, fy, heat, p);
+    else kernel::collideStream<Real, Odd, true, false, false>(f, g, fx, fy, heat, p);
+  } else {
+    if (ext) kernel::collideStream<Real, Odd, false, true, false>(f, g, fx, fy, heat, p);
+    else kernel::collideStream<Real, Odd, false, false, false>(f, g, fx, fy, heat, p);
+  }
+}
+
+}  // namespace
+
+template <class Real>
+void LatticeImpl<Real>::stepOnce() {
+  const kernel::Params p = kernelParams();
+  Real* g = config_.thermal ? g_.data() : nullptr;
+  if (steps_ % 2 == 0) dispatch<Real, false>(f_.data(), g, forceX(), forceY(), heatSource(), p);
+  else dispatch<Real, true>(f_.data(), g, forceX(), forceY(), heatSource(), p);
+  ++steps_;
+  applyBoundaries(f_, links_.flow);
+  if (config_.thermal) applyBoundaries(g_, links_.thermal);
+}
+
+template <class Real>
+void LatticeImpl<Real>::applyBoundaries(std::vector<Real>& pops, const std::vector<BoundaryLink>& links) const {
+  Real* a = pops.data();
+  for (const BoundaryLink& l : links) {
+    Real v;
+    switch (l.rule) {
+      case LinkRule::Copy: v = a[outgoingSlot(l.dir, l.source)]; break;
+      case LinkRule::BounceBack: v = a[outgoingSlot(opposite[l.dir], l.source)] + Real(l.value); break;
+      case LinkRule::AntiBounceBack: v = -a[outgoingSlot(opposite[l.dir], l.source)] + Real(l.value); break;
+      default: v = Real(0);
+    }
+    a[outgoingSlot(l.dir, l.ghost)] = v;
+  }
+}
+
+template <class Real>
+void LatticeImpl<Real>::advance(int steps) {
+  for (int s = 0; s < steps; ++s) stepOnce();
+}
+
+template <class Real>
+NodeMoments LatticeImpl<Real>::momentsAtPadded(std::size_t n) const {
+  double rho = 1.0, jx = 0.0, jy = 0.0;
+  for (int i = 0; i < Q; ++i) {
+    const double v = f_[incomingSlot(i, n)];
+    rho += v;
+    jx += cx[i] * v;
+    jy += cy[i] * v;
+  }
+  NodeMoments m;
+  double Fx = config_.body_force.x(), Fy = config_.body_force.y();
+  m.T = config_.reference_temperature;
+  if (config_.thermal) {
+    double dT = 0.0;
+    for (int i = 0; i < Q; ++i) dT += g_[incomingSlot(i, n)];
+    if (!heat_source_.empty()) dT += 0.5 * heat_source_[n];
+    m.T += dT;
+    Fx += config_.buoyancy.x() * dT;
+    Fy += config_.buoyancy.y() * dT;
+  }
+  if (!force_x_.empty()) {
+    Fx += force_x_[n];
+    Fy += force_y_[n];
+  }
+  m.rho = rho;
+  m.ux = (jx + 0.5 * Fx) / rho;
+  m.uy = (jy + 0.5 * Fy) / rho;
+  return m;
+}
+
+template <class Real>
+NodeMoments LatticeImpl<Real>::momentsAt(int x, int y) const {
+  return momentsAtPadded(nodeIndex(x, y));
+}
+
+template <class Real>
+void LatticeImpl<Real>::gatherMoments(const std::size_t* nodes, std::size_t count, NodeMoments* out) const {
+  for (std::size_t k = 0; k < count; ++k) out[k] = momentsAtPadded(nodes[k]);
+}
+
+template <class Real>
+void LatticeImpl<Real>::computeMoments(MacroFields& out, bool with_vorticity) const {
+  out.nx = nx();
+  out.ny = ny();
+  const std::size_t count = static_cast<std::size_t>(nx()) * ny();
+  out.density.resize(count);
+  out.ux.resize(count);
+  out.uy.resize(count);
+  if (config_.thermal) out.temperature.resize(count);
+  else out.temperature.clear();
+#pragma omp parallel for schedule(static)
+  for (int y = 0; y < ny(); ++y) {
+    for (int x = 0; x < nx(); ++x) {
+      const NodeMoments m = momentsAtPadded(nodeIndex(x, y));
+      const std::size_t k = out.index(x, y);
+      out.density[k] = m.rho;
+      out.ux[k] = m.ux;
+      out.uy[k] = m.uy;
+      if (config_.thermal) out.temperature[k] = m.T;
+    }
+  }
+  if (with_vorticity) computeVorticity(out);
+  else out.vorticity.clear();
+}
+
+template <class Real>
+bool LatticeImpl<Real>::findNonFinite(int& x, int& y) const {
+  const std::size_t N = paddedSize();
+  for (int yy = 0; yy < ny(); ++yy) {
+    for (int xx = 0; xx < nx(); ++xx) {
+      const std::size_t n = nodeIndex(xx, yy);
+      double s = 0.0;
+      for (int i = 0; i < Q; ++i) {
+        s += f_[incomingSlot(i, n)];
+        if (config_.thermal) s += g_[incomingSlot(i, n)];
+      }
+      if (!std::isfinite(s)) {
+        x = xx;
+        y = yy;
+        return false;
+      }
+    }
+  }
+  (void)N;
+  return true;
+}
+
+template class LatticeImpl<float>;
+template class LatticeImpl<double>;
+
+}  // namespace thermosed

@@ -1,0 +1,51 @@
+#pragma once
+// An immutable picture of the simulation at one output time. The simulation thread
+// publishes it; the render pipeline, the GUI and the file writers only read it.
+// Positions and lengths are in lattice units (node spacing 1, node (i, j) at (i, j));
+// `dx` and `dt` convert to physical units (metres, seconds).
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace thermosed {
+
+struct ParticleSnapshot {
+  int id = 0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+  double angular_velocity = 0.0;
+  double radius = 1.0;
+  double temperature = 0.0;  // surface temperature (Dirichlet value, or Neumann mean)
+  double heat_rate = 0.0;    // heat leaving the particle per unit depth [lattice]
+  bool fixed = false;        // a held body (cylinder) rather than a free particle
+};
+
+struct Snapshot {
+  std::string case_name;
+  long step = 0;
+  double time = 0.0;  // physical seconds (= step * dt)
+  double dx = 1.0;    // metres per lattice spacing
+  double dt = 1.0;    // seconds per time step
+  int nx = 0, ny = 0;
+  bool thermal = false;
+
+  // Fields on the nodes, row-major (index = y * nx + x); a field nobody asked for is empty.
+  std::vector<double> density, ux, uy, temperature, vorticity;
+
+  std::vector<ParticleSnapshot> particles;
+  // Past centre positions per particle, oldest first, same order as `particles`.
+  std::vector<std::vector<Eigen::Vector2d>> trajectories;
+
+  std::map<std::string, double> diagnostics;
+};
+
+// Which parts of a snapshot the consumers need; the simulation computes nothing else.
+struct SnapshotRequest {
+  bool density = false, velocity = false, temperature = false, vorticity = false;
+  bool particles = true;
+  int trajectory_length = 0;  // points kept per particle, 0 = none
+  bool any_field() const { return density || velocity || temperature || vorticity; }
+};
+
+}  // namespace thermosed
