@@ -27,6 +27,7 @@ struct Snapshot {
   double time = 0.0;  // physical seconds (= step * dt)
   double dx = 1.0;    // metres per lattice spacing
   double dt = 1.0;    // seconds per time step
+  double density_scale = 1.0;  // kg/m^3 per unit of lattice density (rho_0); 1 keeps exports dimensionless
   int nx = 0, ny = 0;
   bool thermal = false;
 
@@ -46,6 +47,15 @@ struct SnapshotRequest {
   bool particles = true;
   int trajectory_length = 0;  // points kept per particle, 0 = none
   bool any_field() const { return density || velocity || temperature || vorticity; }
+  // Several consumers (render, VTK export) share one snapshot: ask for the union.
+  void merge(const SnapshotRequest& other) {
+    density = density || other.density;
+    velocity = velocity || other.velocity;
+    temperature = temperature || other.temperature;
+    vorticity = vorticity || other.vorticity;
+    particles = particles || other.particles;
+    trajectory_length = trajectory_length > other.trajectory_length ? trajectory_length : other.trajectory_length;
+  }
 };
 
 }  // namespace thermosed
