@@ -47,7 +47,9 @@ void collideStream(Real* __restrict f, Real* __restrict g, const double* __restr
     else return static_cast<std::size_t>(d2q9::opposite[i]) * N + n;
   };
 
-#pragma omp parallel for schedule(static)
+  // Small lattices stay on one thread: fork/join would cost more than the work.
+  const bool threaded = static_cast<long>(p.nx) * p.ny >= 32768;
+#pragma omp parallel for schedule(static) if (threaded)
   for (int y = 1; y <= p.ny; ++y) {
     const std::size_t row = static_cast<std::size_t>(y) * S;
 #pragma omp simd

@@ -1,0 +1,59 @@
+#include "perf/stream_triad.hpp"
+
+#include <immintrin.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <memory>
+
+namespace thermosed {
+
+namespace {
+
+struct AlignedFree {
+  void operator()(double* p) const { std::free(p); }
+};
+
+std::unique_ptr<double[], AlignedFree> allocate(long n) {
+  return std::unique_ptr<double[], AlignedFree>(
+      static_cast<double*>(std::aligned_alloc(64, static_cast<std::size_t>(n) * sizeof(double))));
+}
+
+}  // namespace
+
+double measureTriadBandwidth(int threads, double seconds, long n) {
+  n -= n % 64;
+  auto a = allocate(n), b = allocate(n), c = allocate(n);
+  double* A = a.get();
+  const double* B = b.get();
+  const double* C = c.get();
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    a[i] = 0.0;
+    b[i] = 1.0;
+    c[i] = 2.0;
+  }
+  double best = 0.0;
+  const auto start = std::chrono::steady_clock::now();
+  int reps = 0;
+  do {
+    const auto t0 = std::chrono::steady_clock::now();
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (long i = 0; i < n; i += 8) {
+#if defined(__AVX512F__)
+      const __m512d v = _mm512_fmadd_pd(_mm512_set1_pd(3.0), _mm512_load_pd(C + i), _mm512_load_pd(B + i));
+      _mm512_stream_pd(A + i, v);
+#else
+      for (int k = 0; k < 8; ++k) A[i + k] = B[i + k] + 3.0 * C[i + k];
+#endif
+    }
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::max(best, 3.0 * 8.0 * static_cast<double>(n) / dt / 1e9);
+    ++reps;
+  } while (reps < 3 || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds);
+  return best;
+}
+
+}  // namespace thermosed

@@ -1,0 +1,23 @@
+#include "validation/check.hpp"
+
+#include <cmath>
+
+namespace thermosed {
+
+double CheckResult::relError() const {
+  if (kind == Kind::Below) return value;
+  if (reference == 0.0) return std::fabs(value);
+  return std::fabs(value - reference) / std::fabs(reference);
+}
+
+bool CheckResult::passed() const {
+  if (!std::isfinite(value)) return false;
+  switch (kind) {
+    case Kind::RelativeError: return relError() <= tolerance;
+    case Kind::Below: return value <= tolerance;
+    case Kind::Within: return value >= reference - tolerance && value <= reference + tolerance;
+  }
+  return false;
+}
+
+}  // namespace thermosed

@@ -1,0 +1,41 @@
+#pragma once
+// One validation check: a computed number against an analytic or published reference.
+// `thermosed validate` runs the registered checks (src/validation/suite.cpp) and prints
+// them; the ctest validation tests call the same functions.
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace thermosed {
+
+struct CheckResult {
+  std::string name;       // e.g. "poiseuille.bgk_magic_tau.l2"
+  double value = 0.0;     // computed
+  double reference = 0.0; // reference value (0 for error-norm checks: see `kind`)
+  double tolerance = 0.0;
+  std::string source;     // where the reference comes from
+  // How the check passes: RelativeError: |value - reference| / |reference| <= tolerance;
+  // Below: value <= tolerance (error norms; reference is the target 0);
+  // Within: reference - tolerance <= value <= reference + tolerance (bands, orders).
+  enum class Kind { RelativeError, Below, Within } kind = Kind::RelativeError;
+  bool disputed = false;  // reference is a reconstruction marked [R] and the converged result disagrees
+  std::string note;
+  double relError() const;
+  bool passed() const;
+};
+
+struct ValidationContext {
+  std::string out_dir;  // where checks may write CSV and PNG files
+  bool quick = false;   // reduced resolution (ctest), false = the resolution that meets the tolerance
+};
+
+struct CheckGroup {
+  std::string name;         // e.g. "poiseuille"
+  std::string description;
+  std::function<std::vector<CheckResult>(const ValidationContext&)> run;
+};
+
+// Every group, in the order `validate` runs them.
+std::vector<CheckGroup> allCheckGroups();
+
+}  // namespace thermosed
