@@ -33,6 +33,7 @@ endif()
 # executable, the tests and the benchmarks all link.
 file(GLOB_RECURSE THERMOSED_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/render/gl_forward\\.cpp$")  # OBJECT library below
 if(NOT THERMOSED_WITH_RENDER)
   list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/render/.*")
   list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/io/vtk_.*")
@@ -47,6 +48,12 @@ target_compile_definitions(thermosed_core PUBLIC
 # The kernels want aggressive floating-point vectorisation but keep IEEE semantics
 # (no -ffast-math: NaN detection must keep working).
 set_source_files_properties(${THERMOSED_SOURCES} PROPERTIES COMPILE_OPTIONS "-O3")
+if(THERMOSED_NATIVE)
+  # The fused kernel is ~25% faster with full-width AVX-512 where the CPU has it
+  # (GCC defaults to 256-bit vectors); harmless elsewhere.
+  set_source_files_properties(src/lattice/lattice_impl.cpp src/perf/stream_triad.cpp
+    PROPERTIES COMPILE_OPTIONS "-O3;-mprefer-vector-width=512")
+endif()
 
 if(THERMOSED_WITH_RENDER)
   find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -56,6 +63,18 @@ if(THERMOSED_WITH_RENDER)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
   target_link_libraries(thermosed_core PUBLIC ${VTK_LIBRARIES} PkgConfig::OSMESA ${CMAKE_DL_LIBS})
   target_compile_definitions(thermosed_core PUBLIC THERMOSED_WITH_RENDER=1)
+
+  # The GL forwarding functions (src/render/gl_forward.cpp) are referenced by nobody
+  # that the linker sees (only VTK's shared libraries call glClear & co.), so as a
+  # member of the static archive they would silently be left out of every program.
+  # They live in an OBJECT library instead, and its object file is put on the link
+  # line of every target that links thermosed_core (INTERFACE: object files do not
+  # propagate through a static library by themselves). Each such executable also
+  # needs ENABLE_EXPORTS ON so that the dynamic linker sees these definitions.
+  add_library(thermosed_glforward OBJECT src/render/gl_forward.cpp)
+  target_include_directories(thermosed_glforward PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(thermosed_glforward PUBLIC PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+  target_link_libraries(thermosed_core INTERFACE thermosed_glforward $<TARGET_OBJECTS:thermosed_glforward>)
 endif()
 
 add_executable(thermosed src/app/main.cpp)

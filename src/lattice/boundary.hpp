@@ -14,7 +14,7 @@ enum class FlowBoundaryKind {
   Periodic,       // wraps to the opposite side (both sides must say so)
   Wall,           // half-way bounce-back, optionally moving tangentially (Ladd 1994)
   VelocityInlet,  // bounce-back with the inlet velocity (moving-wall form), uniform or parabolic
-  Outflow,        // zero-gradient: ghost populations copied from the first interior layer
+  Outflow,        // pressure outlet at rho_0: non-equilibrium extrapolation from the first interior layer
 };
 
 enum class ThermalBoundaryKind {

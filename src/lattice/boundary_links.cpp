@@ -81,7 +81,7 @@ BoundaryLinks buildBoundaryLinks(int nx, int ny, const DomainBoundaries& b, bool
             break;
           }
           case FlowBoundaryKind::Outflow: {
-            fl.rule = LinkRule::Copy;
+            fl.rule = LinkRule::PressureOutlet;
             fl.source = idx(gx + nxn, gy + nyn);  // first interior layer, same row or column
             break;
           }
@@ -96,7 +96,8 @@ BoundaryLinks buildBoundaryLinks(int nx, int ny, const DomainBoundaries& b, bool
         }
         tl.source = target;
         if (fb.kind == FlowBoundaryKind::Outflow && tb.kind != ThermalBoundaryKind::FixedTemperature) {
-          tl = fl;  // zero-gradient outflow of heat as well
+          tl = fl;  // zero-gradient outflow of heat
+          tl.rule = LinkRule::Copy;
         } else if (tb.kind == ThermalBoundaryKind::FixedTemperature) {
           // Anti-bounce-back: g_i = -g*_opp + 2 w_i T_w (1 + 4.5 (c.u_w)^2 - 1.5 u_w^2), shifted by w T0.
           const Eigen::Vector2d& u = wallVelocity;

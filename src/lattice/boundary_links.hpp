@@ -14,6 +14,10 @@ enum class LinkRule : unsigned char {
   Copy,              // value of `source` node in the same direction (periodic, zero gradient)
   BounceBack,        // value of `source` node in the opposite direction plus `value`
   AntiBounceBack,    // minus the opposite-direction value plus `value`
+  // Outflow at the reference density: `source`'s value with its density replaced by
+  // rho_0 = 1 in the equilibrium part (non-equilibrium extrapolation, Guo, Zheng & Shi
+  // 2002 Chin. Phys. 11:366). A pure copy would let mass pile up behind a velocity inlet.
+  PressureOutlet,
 };
 
 struct BoundaryLink {

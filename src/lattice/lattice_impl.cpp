@@ -138,6 +138,20 @@ void LatticeImpl<Real>::applyBoundaries(std::vector<Real>& pops, const std::vect
       case LinkRule::Copy: v = a[outgoingSlot(l.dir, l.source)]; break;
       case LinkRule::BounceBack: v = a[outgoingSlot(opposite[l.dir], l.source)] + Real(l.value); break;
       case LinkRule::AntiBounceBack: v = -a[outgoingSlot(opposite[l.dir], l.source)] + Real(l.value); break;
+      case LinkRule::PressureOutlet: {
+        // Moments of the source node from what it just sent out (collision conserves them).
+        double rho = 1.0, jx = 0.0, jy = 0.0;
+        for (int j = 0; j < Q; ++j) {
+          const double fj = a[outgoingSlot(j, l.source)];
+          rho += fj;
+          jx += cx[j] * fj;
+          jy += cy[j] * fj;
+        }
+        const double ux = jx / rho, uy = jy / rho, cu = cx[l.dir] * ux + cy[l.dir] * uy;
+        const double shape = 1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * (ux * ux + uy * uy);
+        v = a[outgoingSlot(l.dir, l.source)] + Real(w[l.dir] * (1.0 - rho) * shape);
+        break;
+      }
       default: v = Real(0);
     }
     a[outgoingSlot(l.dir, l.ghost)] = v;

@@ -51,6 +51,13 @@ double measureTriadBandwidth(int threads, double seconds, long n) {
     }
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     best = std::max(best, 3.0 * 8.0 * static_cast<double>(n) / dt / 1e9);
+    // In-place update a = s a + c: the access pattern of the in-place (AA) lattice kernel,
+    // which reads and writes the same lines and so has no write-allocate either.
+    const auto t1 = std::chrono::steady_clock::now();
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (long i = 0; i < n; ++i) A[i] = 0.5 * A[i] + C[i];
+    const double dt1 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    best = std::max(best, 3.0 * 8.0 * static_cast<double>(n) / dt1 / 1e9);
     ++reps;
   } while (reps < 3 || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds);
   return best;
