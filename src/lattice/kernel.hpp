@@ -13,7 +13,7 @@ namespace thermosed::kernel {
 
 struct Params {
   int nx, ny, stride;
-  std::size_t n;  // padded node count = size of one population array
+  std::size_t n;  // elements between two population arrays (>= padded node count)
   double omega_plus_f, omega_minus_f;
   double omega_plus_g, omega_minus_g;
   double body_x, body_y;        // uniform force density
@@ -37,26 +37,45 @@ void collideStream(Real* __restrict f, Real* __restrict g, const double* __restr
   const R T0 = R(p.T0);
   constexpr R w0 = R(4.0 / 9), w1 = R(1.0 / 9), w5 = R(1.0 / 36);
 
-  // Read slot of population i at node n, and write slot of its post-collision value.
-  auto rd = [&](int i, std::size_t n) -> std::size_t {
-    if constexpr (Odd) return static_cast<std::size_t>(d2q9::opposite[i]) * N + n - off[i];
-    else return static_cast<std::size_t>(i) * N + n;
+  // Where population i of a row is read, and where its post-collision value is written.
+  // Per-row base pointers keep every access unit-stride so the loop vectorises with
+  // plain loads and stores (index arithmetic inside the loop made GCC emit gathers).
+  auto readBase = [&](int i) -> std::ptrdiff_t {
+    if constexpr (Odd) return static_cast<std::ptrdiff_t>(d2q9::opposite[i] * N) - off[i];
+    else return static_cast<std::ptrdiff_t>(i * N);
   };
-  auto wr = [&](int i, std::size_t n) -> std::size_t {
-    if constexpr (Odd) return static_cast<std::size_t>(i) * N + n + off[i];
-    else return static_cast<std::size_t>(d2q9::opposite[i]) * N + n;
+  auto writeBase = [&](int i) -> std::ptrdiff_t {
+    if constexpr (Odd) return static_cast<std::ptrdiff_t>(i * N) + off[i];
+    else return static_cast<std::ptrdiff_t>(d2q9::opposite[i] * N);
   };
 
   // Small lattices stay on one thread: fork/join would cost more than the work.
   const bool threaded = static_cast<long>(p.nx) * p.ny >= 32768;
 #pragma omp parallel for schedule(static) if (threaded)
   for (int y = 1; y <= p.ny; ++y) {
-    const std::size_t row = static_cast<std::size_t>(y) * S;
+    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y) * S;
+    const R* fin[9];
+    R* fout[9];
+    const R* gin[9];
+    R* gout[9];
+    for (int i = 0; i < 9; ++i) {
+      fin[i] = f + readBase(i) + row;
+      fout[i] = f + writeBase(i) + row;
+      if constexpr (Thermal) {
+        gin[i] = g + readBase(i) + row;
+        gout[i] = g + writeBase(i) + row;
+      } else {
+        gin[i] = nullptr;
+        gout[i] = nullptr;
+      }
+    }
+    const double* fxr = ExtForce ? fx_ext + row : nullptr;
+    const double* fyr = ExtForce ? fy_ext + row : nullptr;
+    const double* heatr = HeatSource ? heat + row : nullptr;
 #pragma omp simd
     for (int x = 1; x <= p.nx; ++x) {
-      const std::size_t n = row + x;
-      const R f0 = f[rd(0, n)], f1 = f[rd(1, n)], f2 = f[rd(2, n)], f3 = f[rd(3, n)], f4 = f[rd(4, n)];
-      const R f5 = f[rd(5, n)], f6 = f[rd(6, n)], f7 = f[rd(7, n)], f8 = f[rd(8, n)];
+      const R f0 = fin[0][x], f1 = fin[1][x], f2 = fin[2][x], f3 = fin[3][x], f4 = fin[4][x];
+      const R f5 = fin[5][x], f6 = fin[6][x], f7 = fin[7][x], f8 = fin[8][x];
       const R rho = R(1) + ((f0 + f1) + (f2 + f3)) + ((f4 + f5) + (f6 + f7)) + f8;
       const R jx = (f1 - f3) + (f5 - f6) + (f8 - f7);
       const R jy = (f2 - f4) + (f5 - f7) + (f6 - f8);
@@ -64,17 +83,17 @@ void collideStream(Real* __restrict f, Real* __restrict g, const double* __restr
       R Fx = bx, Fy = by;
       R T = T0, g0 = 0, g1 = 0, g2 = 0, g3 = 0, g4 = 0, g5 = 0, g6 = 0, g7 = 0, g8 = 0, G = 0;
       if constexpr (Thermal) {
-        g0 = g[rd(0, n)]; g1 = g[rd(1, n)]; g2 = g[rd(2, n)]; g3 = g[rd(3, n)]; g4 = g[rd(4, n)];
-        g5 = g[rd(5, n)]; g6 = g[rd(6, n)]; g7 = g[rd(7, n)]; g8 = g[rd(8, n)];
-        if constexpr (HeatSource) G = R(heat[n]);
+        g0 = gin[0][x]; g1 = gin[1][x]; g2 = gin[2][x]; g3 = gin[3][x]; g4 = gin[4][x];
+        g5 = gin[5][x]; g6 = gin[6][x]; g7 = gin[7][x]; g8 = gin[8][x];
+        if constexpr (HeatSource) G = R(heatr[x]);
         const R dT = ((g0 + g1) + (g2 + g3)) + ((g4 + g5) + (g6 + g7)) + g8 + R(0.5) * G;
         T = T0 + dT;
         Fx += ax * dT;
         Fy += ay * dT;
       }
       if constexpr (ExtForce) {
-        Fx += R(fx_ext[n]);
-        Fy += R(fy_ext[n]);
+        Fx += R(fxr[x]);
+        Fy += R(fyr[x]);
       }
       const R inv_rho = R(1) / rho;
       const R ux = (jx + R(0.5) * Fx) * inv_rho;
@@ -85,7 +104,7 @@ void collideStream(Real* __restrict f, Real* __restrict g, const double* __restr
       // Rest population: symmetric only.
       {
         const R eq = w0 * (rho - R(1)) - w0 * rho * usq15;
-        f[wr(0, n)] = f0 - wp_f * (f0 - eq) - sp_f * w0 * uF3;
+        fout[0][x] = f0 - wp_f * (f0 - eq) - sp_f * w0 * uF3;
       }
       // One (i, opposite) pair along lattice direction (cx, cy) with weight w.
       auto pair = [&](int i, int j, R fi, R fj, R cu, R cF, R w) {
@@ -95,8 +114,8 @@ void collideStream(Real* __restrict f, Real* __restrict g, const double* __restr
         const R src_sym = w * (R(9) * cu * cF - uF3), src_anti = w * R(3) * cF;
         const R post_sym = sym - wp_f * (sym - eq_sym) + sp_f * src_sym;
         const R post_anti = anti - wm_f * (anti - eq_anti) + sm_f * src_anti;
-        f[wr(i, n)] = post_sym + post_anti;
-        f[wr(j, n)] = post_sym - post_anti;
+        fout[i][x] = post_sym + post_anti;
+        fout[j][x] = post_sym - post_anti;
       };
       pair(1, 3, f1, f3, ux, Fx, w1);
       pair(2, 4, f2, f4, uy, Fy, w1);
@@ -108,7 +127,7 @@ void collideStream(Real* __restrict f, Real* __restrict g, const double* __restr
         const R srcG = sp_g * G;
         {
           const R eq = w0 * dT - w0 * T * usq15;
-          g[wr(0, n)] = g0 - wp_g * (g0 - eq) + srcG * w0;
+          gout[0][x] = g0 - wp_g * (g0 - eq) + srcG * w0;
         }
         auto tpair = [&](int i, int j, R gi, R gj, R cu, R w) {
           const R eq_sym = w * dT + w * T * (R(4.5) * cu * cu - usq15);
@@ -116,8 +135,8 @@ void collideStream(Real* __restrict f, Real* __restrict g, const double* __restr
           const R sym = R(0.5) * (gi + gj), anti = R(0.5) * (gi - gj);
           const R post_sym = sym - wp_g * (sym - eq_sym) + srcG * w;
           const R post_anti = anti - wm_g * (anti - eq_anti);
-          g[wr(i, n)] = post_sym + post_anti;
-          g[wr(j, n)] = post_sym - post_anti;
+          gout[i][x] = post_sym + post_anti;
+          gout[j][x] = post_sym - post_anti;
         };
         tpair(1, 3, g1, g3, ux, w1);
         tpair(2, 4, g2, g4, uy, w1);

@@ -33,14 +33,20 @@ template <class Real>
 LatticeImpl<Real>::LatticeImpl(const LatticeConfig& config) : Lattice(config) {
   const int s = stride();
   for (int i = 0; i < Q; ++i) offset_[i] = cx[i] + static_cast<std::ptrdiff_t>(cy[i]) * s;
-  f_.assign(Q * paddedSize(), Real(0));
-  if (config.thermal) g_.assign(Q * paddedSize(), Real(0));
+  // Space the nine population arrays 448 bytes apart modulo 4 KiB: with a plain
+  // N-element stride they can land on the same 4K offset, and the loads of one array
+  // then falsely depend on the stores to another (4K aliasing), costing ~20%.
+  const std::size_t bytes = sizeof(Real), page = 4096, shift = 448;
+  std::size_t stride_bytes = (paddedSize() * bytes + page - 1) / page * page + shift;
+  pop_stride_ = stride_bytes / bytes;
+  f_.assign(Q * pop_stride_, Real(0));
+  if (config.thermal) g_.assign(Q * pop_stride_, Real(0));
   links_ = buildBoundaryLinks(config.nx, config.ny, config.boundaries, config.thermal, config.reference_temperature);
 }
 
 template <class Real>
 std::size_t LatticeImpl<Real>::incomingSlot(int i, std::size_t n) const {
-  const std::size_t N = paddedSize();
+  const std::size_t N = pop_stride_;
   if (steps_ % 2 == 0) return static_cast<std::size_t>(i) * N + n;
   return static_cast<std::size_t>(opposite[i]) * N + n - offset_[i];
 }
@@ -48,7 +54,7 @@ std::size_t LatticeImpl<Real>::incomingSlot(int i, std::size_t n) const {
 template <class Real>
 std::size_t LatticeImpl<Real>::outgoingSlot(int i, std::size_t n) const {
   // Between steps the value leaving n in direction i is the value its neighbour will read.
-  const std::size_t N = paddedSize();
+  const std::size_t N = pop_stride_;
   if (steps_ % 2 == 0) return static_cast<std::size_t>(i) * N + n + offset_[i];
   return static_cast<std::size_t>(opposite[i]) * N + n;
 }
@@ -65,8 +71,8 @@ void LatticeImpl<Real>::initialize(const InitialState& state) {
       for (int i = 0; i < Q; ++i) {
         const double cu = cx[i] * m.ux + cy[i] * m.uy;
         const double shape = 3.0 * cu + 4.5 * cu * cu - 1.5 * usq;  // ZH16 Eq. 2
-        f_[i * paddedSize() + n] = static_cast<Real>(w[i] * (m.rho - 1.0) + w[i] * m.rho * shape);
-        if (config_.thermal) g_[i * paddedSize() + n] = static_cast<Real>(w[i] * (m.T - T0) + w[i] * m.T * shape);
+        f_[i * pop_stride_ + n] = static_cast<Real>(w[i] * (m.rho - 1.0) + w[i] * m.rho * shape);
+        if (config_.thermal) g_[i * pop_stride_ + n] = static_cast<Real>(w[i] * (m.T - T0) + w[i] * m.T * shape);
       }
     }
   }
@@ -79,7 +85,7 @@ kernel::Params LatticeImpl<Real>::kernelParams() const {
   p.nx = nx();
   p.ny = ny();
   p.stride = stride();
-  p.n = paddedSize();
+  p.n = pop_stride_;
   // TRT: the symmetric rate sets viscosity, the antisymmetric one follows from the magic
   // parameter Lambda = (tau+ - 1/2)(tau- - 1/2) (Ginzburg 2008). BGK: both equal 1/tau.
   p.omega_plus_f = 1.0 / config_.tau_f;

@@ -31,6 +31,7 @@ class LatticeImpl final : public Lattice {
   NodeMoments momentsAtPadded(std::size_t n) const;
 
   std::ptrdiff_t offset_[9];
+  std::size_t pop_stride_ = 0;  // elements between population arrays
   std::vector<Real> f_, g_;
   BoundaryLinks links_;
 };
