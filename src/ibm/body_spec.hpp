@@ -1,0 +1,74 @@
+#pragma once
+// One immersed circular body as declared in a case file ([[body]] table), lattice units.
+// Keys (all optional except position and diameter):
+//   name = "cylinder"             label used in diagnostics ("<name>.cd", ...); default "body<i>"
+//   position = [x, y]             centre [nodes; node (i, j) sits at (i, j)]
+//   diameter = 40.0               [nodes]
+//   velocity = [ux, uy]           prescribed translation [lattice]; default at rest
+//   angular_velocity = 0.0        prescribed rotation [rad per step], counter-clockwise
+//   fluid_inside = false          true: the fluid is inside the circle (a container, e.g. the
+//                                 outer cylinder of an annulus); normals then point inward
+//   kernel = "cosine4"            "hat2" | "roma3" | "peskin4" | "cosine4" (physics.md Sec. 3.2)
+//   marker_spacing = 1.0          ds in lattice spacings (0.7-1.0 recommended, Sec. 3.1)
+//   forcing_iterations = 1        1 = explicit single pass (ZH16); > 1 = multi-direct forcing
+//   forcing_tolerance = 0.0       MDF stops early when max |U_l - I[u]| < tolerance
+//   thermal = "none"              "none" | "dirichlet" | "neumann"
+//   temperature = 1.0             Dirichlet surface temperature T_w
+//   heat_flux = 0.0               Neumann flux q leaving the body per unit surface [lattice T dx/dt],
+//                                 with rho c_p = 1: dT/dn|fluid = -q / alpha (physics.md Sec. 3.5)
+//   neumann_scheme = "flux-jump"  "flux-jump" (Sec. 3.5 steps 1-4) | "line-source" (step 5)
+//   probe_spacing = 1.5           h_p of the Neumann probes [lattice spacings]
+//   thermal_iterations = 1        Dirichlet: > 1 iterates the heat-source correction
+//   thermal_tolerance = 0.0       stops early when max |T_w - I[T]| < tolerance
+//   reference_velocity = 0.0      U_inf for Cd and Cl (0: coefficients not reported)
+//   reference_temperature = 0.0   T_inf for the Nusselt number
+//   internal_fluid = "auto"       "auto" | "on" | "off": add d/dt of the momentum and heat of the
+//                                 fluid inside the body (Sec. 3.6(b)); auto = on when it moves
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "ibm/delta_kernel.hpp"
+
+namespace thermosed::ibm {
+
+enum class ThermalCondition { None, Dirichlet, Neumann };
+enum class NeumannScheme { FluxJump, LineSource };
+enum class InternalFluid { Auto, On, Off };
+
+struct BodySpec {
+  std::string name;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  double diameter = 0.0;
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+  double angular_velocity = 0.0;
+  bool fluid_inside = false;
+
+  DeltaKernel kernel = DeltaKernel::Cosine4;
+  double marker_spacing = 1.0;
+  int forcing_iterations = 1;
+  double forcing_tolerance = 0.0;
+
+  ThermalCondition thermal = ThermalCondition::None;
+  double temperature = 1.0;
+  double heat_flux = 0.0;
+  NeumannScheme neumann_scheme = NeumannScheme::FluxJump;
+  double probe_spacing = 1.5;
+  int thermal_iterations = 1;
+  double thermal_tolerance = 0.0;
+
+  double reference_velocity = 0.0;
+  double reference_temperature = 0.0;
+  InternalFluid internal_fluid = InternalFluid::Auto;
+
+  double radius() const { return 0.5 * diameter; }
+  bool moves() const { return velocity.squaredNorm() > 0.0; }
+  bool rotates() const { return angular_velocity != 0.0; }
+};
+
+// Throws std::runtime_error when a spec is impossible (non-positive diameter, ...).
+void validateBodySpec(const BodySpec& spec);
+
+std::string thermalConditionName(ThermalCondition c);
+
+}  // namespace thermosed::ibm
