@@ -9,8 +9,13 @@ namespace thermosed {
 
 std::filesystem::path temporarySibling(const std::filesystem::path& path) {
   // Keep the extension last so that writers choosing a format by suffix still work.
+  std::string name = ".";
+  name += path.stem().string();
+  name += ".tmp";
+  name += std::to_string(::getpid());
+  name += path.extension().string();
   std::filesystem::path tmp = path;
-  tmp.replace_filename("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) + path.extension().string());
+  tmp.replace_filename(name);
   return tmp;
 }
 

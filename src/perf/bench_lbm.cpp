@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -18,26 +19,34 @@ namespace {
 
 struct KernelFigure {
   std::string kernel, precision;
-  int threads;
+  int threads, nx, ny;
   double mlups, bandwidth_gbs, roofline_gbs, roofline_fraction;
 };
 
-// Best MLUPS over repeated timed batches of steps (after a warm-up).
-double timeKernel(Lattice& lat, double seconds) {
-  lat.advance(4);
+// MLUPS of one batch of steps.
+double timeBatch(Lattice& lat, int steps) {
   const long nodes = static_cast<long>(lat.nx()) * lat.ny();
-  double best = 0.0;
-  const auto start = std::chrono::steady_clock::now();
-  int batches = 0;
-  do {
-    const int steps = 10;
-    const auto t0 = std::chrono::steady_clock::now();
-    lat.advance(steps);
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    best = std::max(best, static_cast<double>(nodes) * steps / dt / 1e6);
-    ++batches;
-  } while (batches < 3 || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds);
-  return best;
+  const auto t0 = std::chrono::steady_clock::now();
+  lat.advance(steps);
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return static_cast<double>(nodes) * steps / dt / 1e6;
+}
+
+// The kernel and the bandwidth probe alternate in rounds, and the best of each is kept:
+// on a shared machine both then see the same background load.
+std::pair<double, double> measure(Lattice& lat, int threads, double seconds) {
+  lat.advance(4);  // warm-up: first touch, both AA parities
+  const int rounds = 5;
+  // Steps per batch sized to ~seconds / (2 rounds).
+  const double first = timeBatch(lat, 2);
+  const long nodes = static_cast<long>(lat.nx()) * lat.ny();
+  const int steps = std::max(2, static_cast<int>(first * 1e6 * seconds / (2.0 * rounds) / nodes) / 2 * 2);
+  double best_mlups = first, best_gbs = 0.0;
+  for (int r = 0; r < rounds; ++r) {
+    best_gbs = std::max(best_gbs, measureTriadBandwidth(threads, seconds / (2.0 * rounds)));
+    best_mlups = std::max(best_mlups, timeBatch(lat, steps));
+  }
+  return {best_mlups, best_gbs};
 }
 
 }  // namespace
@@ -47,7 +56,13 @@ int benchCommand(const BenchOptions& options) {
     std::cerr << "bench: unknown benchmark '" << options.what << "' (known: lbm)\n";
     return 2;
   }
-  const int nx = options.nx > 0 ? options.nx : 2048, ny = options.ny > 0 ? options.ny : 2048;
+  // Default lattice: its populations take at least twice the last-level cache (this
+  // machine's L3 holds 480 MB), so the kernels are measured against DRAM, as the probe is.
+  auto defaultSide = [&](bool thermal, Precision prec) {
+    const double bytes_per_node = 9.0 * (prec == Precision::Double ? 8 : 4) * (thermal ? 2 : 1);
+    const double nodes = std::max(2048.0 * 2048.0, 2.0 * static_cast<double>(lastLevelCacheBytes()) / bytes_per_node);
+    return static_cast<int>(std::ceil(std::sqrt(nodes) / 64.0) * 64.0);
+  };
   const int max_threads = omp_get_max_threads();
   std::vector<int> thread_counts{1};
   if (max_threads > 1) thread_counts.push_back(max_threads);
@@ -55,12 +70,11 @@ int benchCommand(const BenchOptions& options) {
   std::vector<KernelFigure> figures;
   for (int threads : thread_counts) {
     omp_set_num_threads(threads);
-    const double roofline = measureTriadBandwidth(threads, options.seconds * 0.5);
     for (bool thermal : {false, true}) {
       for (Precision prec : {Precision::Double, Precision::Float}) {
         LatticeConfig cfg;
-        cfg.nx = nx;
-        cfg.ny = ny;
+        cfg.nx = options.nx > 0 ? options.nx : defaultSide(thermal, prec);
+        cfg.ny = options.ny > 0 ? options.ny : cfg.nx;
         cfg.precision = prec;
         cfg.tau_f = 0.8;
         for (auto& fb : cfg.boundaries.flow) fb.kind = FlowBoundaryKind::Periodic;
@@ -79,10 +93,10 @@ int benchCommand(const BenchOptions& options) {
           m.T = 0.1 * std::sin(0.02 * x);
           return m;
         });
-        const double mlups = timeKernel(*lat, options.seconds);
+        const auto [mlups, roofline] = measure(*lat, threads, options.seconds);
         const double gbs = mlups * 1e6 * lat->bytesPerNodeUpdate() / 1e9;
         figures.push_back({thermal ? "flow+temperature" : "flow", prec == Precision::Double ? "double" : "float",
-                           threads, mlups, gbs, roofline, gbs / roofline});
+                           threads, cfg.nx, cfg.ny, mlups, gbs, roofline, gbs / roofline});
       }
     }
   }
@@ -95,8 +109,8 @@ int benchCommand(const BenchOptions& options) {
       o["kernel"] = f.kernel;
       o["precision"] = f.precision;
       o["threads"] = f.threads;
-      o["nx"] = nx;
-      o["ny"] = ny;
+      o["nx"] = f.nx;
+      o["ny"] = f.ny;
       o["mlups"] = f.mlups;
       o["bandwidth_gbs"] = f.bandwidth_gbs;
       o["roofline_gbs"] = f.roofline_gbs;
@@ -106,11 +120,15 @@ int benchCommand(const BenchOptions& options) {
     }
     std::cout << arr.dump() << "\n";
   } else {
-    std::printf("lattice %d x %d, periodic; roofline = STREAM triad bandwidth measured now\n", nx, ny);
-    std::printf("%-17s %-7s %7s %9s %9s %9s %9s\n", "kernel", "prec", "threads", "MLUPS", "GB/s", "roof GB/s", "fraction");
+    std::printf("periodic lattices larger than twice the %ld MB last-level cache; roofline = best STREAM-like\n"
+                "DRAM bandwidth, measured in rounds alternating with each kernel (same background load)\n",
+                lastLevelCacheBytes() >> 20);
+    std::printf("%-17s %-7s %7s %11s %9s %9s %9s %10s %9s\n", "kernel", "prec", "threads", "lattice", "MLUPS", "GB/s",
+                "roof GB/s", "roof MLUPS", "fraction");
     for (const auto& f : figures)
-      std::printf("%-17s %-7s %7d %9.1f %9.1f %9.1f %8.0f%%\n", f.kernel.c_str(), f.precision.c_str(), f.threads,
-                  f.mlups, f.bandwidth_gbs, f.roofline_gbs, 100.0 * f.roofline_fraction);
+      std::printf("%-17s %-7s %7d %5dx%-5d %9.1f %9.1f %9.1f %10.1f %8.0f%%\n", f.kernel.c_str(), f.precision.c_str(),
+                  f.threads, f.nx, f.ny, f.mlups, f.bandwidth_gbs, f.roofline_gbs, f.mlups / f.roofline_fraction,
+                  100.0 * f.roofline_fraction);
   }
   return 0;
 }

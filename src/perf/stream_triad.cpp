@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <memory>
 
+#include <unistd.h>
+
 namespace thermosed {
 
 namespace {
@@ -23,7 +25,14 @@ std::unique_ptr<double[], AlignedFree> allocate(long n) {
 
 }  // namespace
 
+long lastLevelCacheBytes() {
+  long l3 = sysconf(_SC_LEVEL3_CACHE_SIZE);
+  if (l3 <= 0) l3 = sysconf(_SC_LEVEL2_CACHE_SIZE);
+  return l3 > 0 ? l3 : 32L << 20;
+}
+
 double measureTriadBandwidth(int threads, double seconds, long n) {
+  if (n <= 0) n = std::max(1L << 24, 2 * lastLevelCacheBytes() / (3 * 8));
   n -= n % 64;
   auto a = allocate(n), b = allocate(n), c = allocate(n);
   double* A = a.get();
@@ -59,7 +68,7 @@ double measureTriadBandwidth(int threads, double seconds, long n) {
     const double dt1 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     best = std::max(best, 3.0 * 8.0 * static_cast<double>(n) / dt1 / 1e9);
     ++reps;
-  } while (reps < 3 || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds);
+  } while (reps < 2 || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds);
   return best;
 }
 

@@ -6,7 +6,12 @@ namespace thermosed {
 // Best bandwidth in GB/s with `threads` OpenMP threads over repeated runs of two
 // kernels, each counting 3 x 8 bytes per element: the STREAM triad with non-temporal
 // stores, and an in-place update a = s a + c (read and write of the same lines, like
-// the AA-pattern lattice kernel). The larger is the roofline.
-double measureTriadBandwidth(int threads, double seconds = 0.5, long elements = 1L << 25);
+// the AA-pattern lattice kernel). The larger is the roofline. `elements` = 0 picks
+// arrays that together are twice the last-level cache, so DRAM is what is measured.
+double measureTriadBandwidth(int threads, double seconds = 0.5, long elements = 0);
+
+// Bytes of last-level cache (sysconf), or 32 MiB when the system does not say. Memory
+// benchmarks size their arrays well above it: this machine's L3 is hundreds of MB.
+long lastLevelCacheBytes();
 
 }  // namespace thermosed

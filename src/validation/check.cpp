@@ -10,6 +10,18 @@ double CheckResult::relError() const {
   return std::fabs(value - reference) / std::fabs(reference);
 }
 
+CheckResult makeCheck(std::string name, double value, double reference, double tolerance, std::string source,
+                      CheckResult::Kind kind) {
+  CheckResult r;
+  r.name = std::move(name);
+  r.value = value;
+  r.reference = reference;
+  r.tolerance = tolerance;
+  r.source = std::move(source);
+  r.kind = kind;
+  return r;
+}
+
 bool CheckResult::passed() const {
   if (!std::isfinite(value)) return false;
   switch (kind) {

@@ -24,6 +24,9 @@ struct CheckResult {
   bool passed() const;
 };
 
+CheckResult makeCheck(std::string name, double value, double reference, double tolerance, std::string source,
+                      CheckResult::Kind kind = CheckResult::Kind::RelativeError);
+
 struct ValidationContext {
   std::string out_dir;  // where checks may write CSV and PNG files
   bool quick = false;   // reduced resolution (ctest), false = the resolution that meets the tolerance

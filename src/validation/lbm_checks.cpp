@@ -265,27 +265,29 @@ std::vector<CheckResult> poiseuilleChecks(const ValidationContext&) {
   using K = CheckResult::Kind;
   std::vector<CheckResult> out;
   const double magic_tau = 0.5 + std::sqrt(3.0 / 16.0);
-  out.push_back({"poiseuille.bgk_magic_tau_N32.l2", poiseuilleError(32, magic_tau, Collision::BGK), 0.0, 1e-3,
-                 "analytic parabola; He, Zou, Luo & Dembo 1997 J. Stat. Phys. 87:115 (tau = 1/2 + sqrt(3/16))", K::Below});
-  out.push_back({"poiseuille.trt_magic_3_16_N32.l2", poiseuilleError(32, 0.8, Collision::TRT), 0.0, 1e-10,
-                 "analytic parabola; Ginzburg 2008 (TRT, Lambda = 3/16 exact bounce-back)", K::Below});
+  out.push_back(makeCheck("poiseuille.bgk_magic_tau_N32.l2", poiseuilleError(32, magic_tau, Collision::BGK), 0.0, 1e-3,
+                 "analytic parabola; He, Zou, Luo & Dembo 1997 J. Stat. Phys. 87:115 (tau = 1/2 + sqrt(3/16))", K::Below));
+  out.push_back(makeCheck("poiseuille.trt_magic_3_16_N32.l2", poiseuilleError(32, 0.8, Collision::TRT), 0.0, 1e-10,
+                 "analytic parabola; Ginzburg 2008 (TRT, Lambda = 3/16 exact bounce-back)", K::Below));
   const double tau = 0.8;
   const double e16 = poiseuilleError(16, tau, Collision::BGK), e32 = poiseuilleError(32, tau, Collision::BGK),
                e64 = poiseuilleError(64, tau, Collision::BGK);
-  out.push_back({"poiseuille.bgk_tau0.8.order_16_32_64", std::log2(e16 / e64) / 2.0, 2.0, 0.2,
-                 "second-order LBM with half-way bounce-back (physics.md Sec. 6.1)", K::Within});
+  out.push_back(makeCheck("poiseuille.bgk_tau0.8.order_16_32", std::log2(e16 / e32), 2.0, 0.2,
+                 "second-order LBM with half-way bounce-back (physics.md Sec. 6.1)", K::Within));
+  out.push_back(makeCheck("poiseuille.bgk_tau0.8.order_32_64", std::log2(e32 / e64), 2.0, 0.2,
+                 "second-order LBM with half-way bounce-back (physics.md Sec. 6.1)", K::Within));
   return out;
 }
 
 std::vector<CheckResult> couetteConductionChecks(const ValidationContext&) {
   using K = CheckResult::Kind;
   std::vector<CheckResult> out;
-  out.push_back({"couette.bgk_N16.max_rel_error", couetteError(16, 0.9, Collision::BGK), 0.0, 1e-10,
-                 "analytic linear profile u = U y/H (physics.md Sec. 6.2)", K::Below});
-  out.push_back({"conduction.bgk_N16.max_error", conductionError(16, 0.9, Collision::BGK), 0.0, 1e-10,
-                 "analytic linear profile between walls at T = 1 and 0 (physics.md Sec. 6.2)", K::Below});
-  out.push_back({"conduction.trt_N16.max_error", conductionError(16, 0.7, Collision::TRT), 0.0, 1e-10,
-                 "analytic linear profile between walls at T = 1 and 0 (physics.md Sec. 6.2)", K::Below});
+  out.push_back(makeCheck("couette.bgk_N16.max_rel_error", couetteError(16, 0.9, Collision::BGK), 0.0, 1e-10,
+                 "analytic linear profile u = U y/H (physics.md Sec. 6.2)", K::Below));
+  out.push_back(makeCheck("conduction.bgk_N16.max_error", conductionError(16, 0.9, Collision::BGK), 0.0, 1e-10,
+                 "analytic linear profile between walls at T = 1 and 0 (physics.md Sec. 6.2)", K::Below));
+  out.push_back(makeCheck("conduction.trt_N16.max_error", conductionError(16, 0.7, Collision::TRT), 0.0, 1e-10,
+                 "analytic linear profile between walls at T = 1 and 0 (physics.md Sec. 6.2)", K::Below));
   return out;
 }
 
@@ -294,10 +296,12 @@ std::vector<CheckResult> taylorGreenChecks(const ValidationContext&) {
   std::vector<CheckResult> out;
   const double tau = 0.8;
   const double e16 = taylorGreenError(16, tau), e32 = taylorGreenError(32, tau), e64 = taylorGreenError(64, tau);
-  out.push_back({"taylor_green.order_16_32_64", std::log2(e16 / e64) / 2.0, 2.0, 0.2,
-                 "analytic decaying vortex (physics.md Sec. 6.3), diffusive scaling", K::Within});
-  out.push_back({"advected_sine.decay_rate_ratio_N64", advectedSineDecayRatio(64, 0.8, 0.05), 1.0, 0.005,
-                 "analytic decay exp(-alpha k^2 t) of an advected sine (physics.md Sec. 6.3)", K::RelativeError});
+  out.push_back(makeCheck("taylor_green.order_16_32", std::log2(e16 / e32), 2.0, 0.2,
+                 "analytic decaying vortex (physics.md Sec. 6.3), diffusive scaling", K::Within));
+  out.push_back(makeCheck("taylor_green.order_32_64", std::log2(e32 / e64), 2.0, 0.2,
+                 "analytic decaying vortex (physics.md Sec. 6.3), diffusive scaling", K::Within));
+  out.push_back(makeCheck("advected_sine.decay_rate_ratio_N64", advectedSineDecayRatio(64, 0.8, 0.05), 1.0, 0.005,
+                 "analytic decay exp(-alpha k^2 t) of an advected sine (physics.md Sec. 6.3)", K::RelativeError));
   return out;
 }
 
@@ -318,9 +322,9 @@ std::vector<CheckResult> naturalConvectionChecks(const ValidationContext& ctx) {
     char tag[64];
     std::snprintf(tag, sizeof tag, "natural_convection.Ra%.0e_N%d", ref.Ra, N);
     const double tol_nu = ctx.quick ? 0.03 : 0.01, tol_u = ctx.quick ? 0.05 : 0.02;
-    out.push_back({std::string(tag) + ".nusselt_mean", r.nusselt_mean, ref.nu_mean, tol_nu, src, K::RelativeError});
-    out.push_back({std::string(tag) + ".u_max", r.u_max, ref.u_max, tol_u, src, K::RelativeError});
-    out.push_back({std::string(tag) + ".v_max", r.v_max, ref.v_max, tol_u, src, K::RelativeError});
+    out.push_back(makeCheck(std::string(tag) + ".nusselt_mean", r.nusselt_mean, ref.nu_mean, tol_nu, src, K::RelativeError));
+    out.push_back(makeCheck(std::string(tag) + ".u_max", r.u_max, ref.u_max, tol_u, src, K::RelativeError));
+    out.push_back(makeCheck(std::string(tag) + ".v_max", r.v_max, ref.v_max, tol_u, src, K::RelativeError));
     char note[128];
     std::snprintf(note, sizeof note, "hot-wall Nu %.4f, u_max at y=%.3f, v_max at x=%.3f, %ld steps", r.nusselt_hot,
                   r.u_max_y, r.v_max_x, r.steps);

@@ -1,0 +1,145 @@
+#include "sim/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "sim/field_diagnostics.hpp"
+
+namespace thermosed {
+
+Simulation::Simulation(const CaseSpec& spec, const LatticeSetup& setup,
+                       std::vector<std::unique_ptr<SimulationModule>> modules)
+    : spec_(spec), setup_(setup), modules_(std::move(modules)) {
+  LatticeConfig cfg = setup_.lattice;
+  for (const auto& m : modules_) m->requireFields(cfg);
+  lattice_ = Lattice::create(cfg);
+  lattice_->initialize([&](int x, int y) { return initialState(spec_, setup_, x, y); });
+}
+
+void Simulation::step() {
+  for (auto& m : modules_) m->beforeCollision(*lattice_);
+  lattice_->advance(1);
+  for (auto& m : modules_) m->afterStep(*lattice_);
+}
+
+std::shared_ptr<Snapshot> Simulation::snapshot(const SnapshotRequest& request) const {
+  auto snap = std::make_shared<Snapshot>();
+  snap->case_name = spec_.name;
+  snap->step = stepsDone();
+  snap->time = time();
+  snap->dx = setup_.dx;
+  snap->dt = setup_.dt;
+  snap->nx = lattice_->nx();
+  snap->ny = lattice_->ny();
+  snap->thermal = lattice_->config().thermal;
+  if (request.any_field()) {
+    MacroFields m;
+    lattice_->computeMoments(m, request.vorticity);
+    if (request.density) snap->density = std::move(m.density);
+    if (request.velocity) {
+      snap->ux = std::move(m.ux);
+      snap->uy = std::move(m.uy);
+    }
+    if (request.temperature) snap->temperature = std::move(m.temperature);
+    if (request.vorticity) snap->vorticity = std::move(m.vorticity);
+  }
+  if (request.particles) {
+    for (const auto& mod : modules_) mod->fillSnapshot(*snap);
+    if (request.trajectory_length > 0) {
+      // Trajectories are sampled at snapshot times, kept to the requested length.
+      trajectories_.resize(snap->particles.size());
+      for (std::size_t i = 0; i < snap->particles.size(); ++i) {
+        auto& t = trajectories_[i];
+        t.push_back(snap->particles[i].position);
+        if (static_cast<int>(t.size()) > request.trajectory_length) t.erase(t.begin());
+      }
+      snap->trajectories = trajectories_;
+    }
+  }
+  snap->diagnostics = diagnostics();
+  return snap;
+}
+
+std::map<std::string, double> Simulation::diagnostics() const {
+  std::map<std::string, double> out;
+  MacroFields m;
+  lattice_->computeMoments(m);
+  DiagnosticScales scales;
+  scales.length = setup_.length_scale;
+  scales.temperature_difference = spec_.heat.temperature_difference;
+  scales.alpha = setup_.alpha;
+  addFieldDiagnostics(m, lattice_->config(), scales, out);
+  for (const auto& mod : modules_) mod->diagnostics(*lattice_, out);
+  return out;
+}
+
+HealthReport Simulation::checkHealth(double max_mach) const {
+  HealthReport h;
+  MacroFields m;
+  lattice_->computeMoments(m);
+  const LatticeConfig& cfg = lattice_->config();
+  double u2max = 0;
+  int wx = 0, wy = 0;
+  for (int y = 0; y < m.ny; ++y) {
+    for (int x = 0; x < m.nx; ++x) {
+      const std::size_t i = m.index(x, y);
+      const bool finite = std::isfinite(m.density[i]) && std::isfinite(m.ux[i]) && std::isfinite(m.uy[i]) &&
+                          (m.temperature.empty() || std::isfinite(m.temperature[i]));
+      if (!finite) {
+        std::ostringstream os;
+        const bool heat_first = !m.temperature.empty() && !std::isfinite(m.temperature[i]) &&
+                                std::isfinite(m.density[i]);
+        os << "step " << stepsDone() << ": " << (heat_first ? "temperature" : "flow")
+           << " became non-finite at node (" << x << ", " << y << "); probable cause: ";
+        if (cfg.tau_f < 0.52 && cfg.collision == Collision::BGK)
+          os << "tau_f = " << cfg.tau_f << " is too close to 0.5 for BGK (use fluid.collision = \"trt\" or a coarser time step)";
+        else if (cfg.thermal && cfg.tau_g < 0.52 && cfg.thermal_collision == Collision::BGK)
+          os << "tau_g = " << cfg.tau_g << " is too close to 0.5 for BGK (use heat.collision = \"trt\" or a lower Prandtl/Peclet number)";
+        else
+          os << "the flow outran the lattice (lattice Mach " << std::sqrt(3.0 * u2max)
+             << " or more before the blow-up); lower the velocity scale or refine the grid";
+        h.ok = false;
+        h.message = os.str();
+        return h;
+      }
+      const double u2 = m.ux[i] * m.ux[i] + m.uy[i] * m.uy[i];
+      if (u2 > u2max) {
+        u2max = u2;
+        wx = x;
+        wy = y;
+      }
+    }
+  }
+  h.max_mach = std::sqrt(3.0 * u2max);
+  if (h.max_mach > max_mach) {
+    std::ostringstream os;
+    os << "step " << stepsDone() << ": lattice Mach number " << h.max_mach << " at node (" << wx << ", " << wy
+       << ") exceeds run.max_mach = " << max_mach
+       << "; probable cause: the velocity scale is too high for the lattice (compressibility error grows as Ma^2)";
+    h.ok = false;
+    h.message = os.str();
+  }
+  return h;
+}
+
+double Simulation::relativeChangeSinceLastCall() {
+  MacroFields m;
+  lattice_->computeMoments(m);
+  double change = INFINITY;
+  if (!previous_.ux.empty()) {
+    double du = 0, umax = 1e-30, dT = 0, tmax = 1e-30;
+    for (std::size_t i = 0; i < m.ux.size(); ++i) {
+      du = std::max(du, std::hypot(m.ux[i] - previous_.ux[i], m.uy[i] - previous_.uy[i]));
+      umax = std::max(umax, std::hypot(m.ux[i], m.uy[i]));
+      if (!m.temperature.empty()) {
+        dT = std::max(dT, std::fabs(m.temperature[i] - previous_.temperature[i]));
+        tmax = std::max(tmax, std::fabs(m.temperature[i]));
+      }
+    }
+    change = std::max(du / umax, dT / tmax);
+  }
+  previous_ = std::move(m);
+  return change;
+}
+
+}  // namespace thermosed
