@@ -1,2 +1,3 @@
-#include <cstdio>
-int main() { std::puts("thermosed"); return 0; }
+#include "app/cli.hpp"
+
+int main(int argc, char** argv) { return thermosed::runCli(argc, argv); }

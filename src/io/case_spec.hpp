@@ -3,9 +3,12 @@
 // and --set overrides applied, before unit conversion. The key of every field in
 // the TOML file is given in its comment ([table].key). See README "Case files".
 #include <Eigen/Core>
+#include <any>
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
+#include <typeindex>
 #include <vector>
 
 #include "lattice/boundary.hpp"
@@ -30,7 +33,8 @@ struct FluidSpec {
   // Dimensionless: nu = u_c L_c / Re (ZH16 Eq. 3).
   std::optional<double> reynolds;  // [fluid].reynolds
   double length_scale = 0.0;       // [fluid].length_scale  L_c in nodes (default: ny)
-  double velocity_scale = 0.05;    // [fluid].velocity_scale u_c in lattice units
+  double velocity_scale = 0.05;    // [fluid].velocity_scale u_c in lattice units (m/s with units = "physical")
+  bool velocity_scale_given = false;  // the case (or --set) gave [fluid].velocity_scale
   // Physical.
   double viscosity = 1e-6;         // [fluid].viscosity   kinematic, m^2/s
   double density = 1000.0;         // [fluid].density     kg/m^3
@@ -73,6 +77,7 @@ struct InitialSpec {
   std::string temperature_profile = "uniform";
   double temperature_amplitude = 0.0;                 // [initial].temperature_amplitude (sine)
   std::string velocity_profile = "uniform";           // [initial].velocity_profile = "uniform"|"taylor-green"
+  double velocity_amplitude = 0.0;                    // [initial].velocity_amplitude U (taylor-green)
 };
 
 struct RunSpec {
@@ -99,6 +104,36 @@ struct RenderSpec {
   bool glyphs = false;                             // [render].glyphs
 };
 
+// Where a key's value came from, so that checks after parsing (unit conversion, a
+// feature's own checks) report errors exactly as the parser does (case_file.hpp).
+struct KeyOrigin {
+  std::string file;   // the case file, or "--set"
+  int line = 0;       // 0 when unknown (--set, or a default)
+  std::string value;  // the value as TOML text
+};
+
+// Specs of the tables that later features add ([[body]], [particles]) live here, keyed by
+// their type, so that a feature keeps its spec struct in its own header:
+//   spec.extensions.get<BodyList>().push_back(...);        // while parsing
+//   if (auto* b = spec.extensions.find<BodyList>()) ...    // when building the simulation
+class CaseExtensions {
+ public:
+  template <class T>
+  T& get() {
+    std::any& a = items_[std::type_index(typeid(T))];
+    if (!a.has_value()) a = T{};
+    return std::any_cast<T&>(a);
+  }
+  template <class T>
+  const T* find() const {
+    auto it = items_.find(std::type_index(typeid(T)));
+    return it == items_.end() ? nullptr : std::any_cast<T>(&it->second);
+  }
+
+ private:
+  std::map<std::type_index, std::any> items_;
+};
+
 struct CaseSpec {
   std::string source_path;      // file it was read from
   std::string name;             // [case].name
@@ -112,7 +147,11 @@ struct CaseSpec {
   RunSpec run;
   OutputSpec output;
   RenderSpec render;
-  // Later features add their tables here ([[body]] for immersed bodies, [particles]).
+  // Later features add their tables through registerCaseTable (case_file.hpp) and keep
+  // their specs in `extensions`.
+  CaseExtensions extensions;
+  // Dotted key ("domain.nx", "boundary.left.flow", "body[0].radius") -> where it was set.
+  std::map<std::string, KeyOrigin> origins;
 };
 
 }  // namespace thermosed

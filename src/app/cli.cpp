@@ -1,0 +1,108 @@
+#include "app/cli.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <cstdio>
+#include <string>
+
+#include "app/commands.hpp"
+
+namespace thermosed {
+
+namespace {
+
+// "1280x720" -> (1280, 720); false unless both are positive integers.
+bool parseSize(const std::string& text, int& a, int& b) {
+  const auto x = text.find_first_of("xX");
+  if (x == std::string::npos) return false;
+  auto num = [](const std::string& s, int& out) {
+    auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+    return r.ec == std::errc() && r.ptr == s.data() + s.size() && out > 0;
+  };
+  return num(text.substr(0, x), a) && num(text.substr(x + 1), b);
+}
+
+CLI::Validator sizeValidator(const std::string& what) {
+  return CLI::Validator(
+      [what](std::string& s) {
+        int a = 0, b = 0;
+        return parseSize(s, a, b) ? std::string() : "expected " + what + " as two positive integers, e.g. 640x480";
+      },
+      what);
+}
+
+}  // namespace
+
+int runCli(int argc, char** argv) {
+  CLI::App app{"thermosed: thermal particulate flows (D2Q9 lattice Boltzmann, immersed boundaries, DEM)"};
+  app.set_version_flag("--version", std::string("thermosed ") + THERMOSED_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  RunOptions run;
+  std::string run_size;
+  auto* run_cmd = app.add_subcommand("run", "run a case file");
+  run_cmd->add_option("case", run.case_path, "case file (TOML), e.g. cases/natural-convection-cavity.toml")
+      ->required();
+  run_cmd->add_option("--out", run.out_dir, "output folder (default: out/<case name>)");
+  run_cmd->add_option("--set", run.sets, "override a case key, e.g. --set heat.rayleigh=1e5 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  run_cmd->add_option("--steps", run.steps, "number of steps (overrides run.steps / run.time)")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--frames", run.frames_dir, "write rendered PNG frames into DIR");
+  run_cmd->add_option("--size", run_size, "frame size WxH (default: render.size)")
+      ->check(sizeValidator("WxH"));
+  run_cmd->add_option("--every", run.frame_every, "steps between frames (default: render.every)")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--movie", run.movie_path, "encode the frames into FILE.mp4 (ffmpeg)");
+  run_cmd->add_flag("--every-frame", run.every_frame, "the simulation waits for the renderer (no dropped frames)");
+  run_cmd->add_flag("--gui", run.interactive, "open the interactive window");
+  run_cmd->add_flag("--quiet", run.quiet, "no report and no progress output");
+
+  ValidateOptions validate;
+  auto* val_cmd = app.add_subcommand("validate", "run the validation checks against analytic and published results");
+  val_cmd->add_option("names", validate.names, "checks or groups to run (default: all)");
+  val_cmd->add_flag("--json", validate.json, "print the results as JSON");
+  val_cmd->add_flag("--list", validate.list, "list the checks and exit");
+  val_cmd->add_option("--out", validate.out_dir, "folder for the checks' files")->capture_default_str();
+
+  BenchOptions bench;
+  std::string bench_size;
+  auto* bench_cmd = app.add_subcommand("bench", "measure performance");
+  bench_cmd->add_option("what", bench.what, "lbm, render or ibm")
+      ->check(CLI::IsMember({"lbm", "render", "ibm"}))
+      ->capture_default_str();
+  bench_cmd->add_flag("--json", bench.json, "print the results as JSON");
+  bench_cmd->add_option("--size", bench_size, "lattice size NXxNY (default: per benchmark)")
+      ->check(sizeValidator("NXxNY"));
+  bench_cmd->add_option("--seconds", bench.seconds, "time per measurement")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;  // usage errors exit 2, like a bad case file
+  }
+
+  if (*run_cmd) {
+    if (!run_size.empty()) {
+      int w = 0, h = 0;
+      parseSize(run_size, w, h);
+      run.width = w;
+      run.height = h;
+    }
+    return runCommand(run);
+  }
+  if (*val_cmd) return validateCommand(validate);
+  if (*bench_cmd) {
+    if (!bench_size.empty()) parseSize(bench_size, bench.nx, bench.ny);
+    return benchCommand(bench);
+  }
+  return 2;
+}
+
+}  // namespace thermosed
