@@ -229,7 +229,9 @@ LatticeSetup convertUnits(const CaseSpec& spec) {
   if (spec.run.time) {
     if (!(s.velocity_scale > 0.0))
       throwCaseError(spec, "run.time", "needs a characteristic velocity: set fluid.velocity_scale, or use run.steps");
-    s.steps = static_cast<long>(std::ceil(*spec.run.time * s.length_scale / s.velocity_scale));
+    // Rounding noise (10 * 32 / 0.01000000001) must not add a step.
+    const double steps = *spec.run.time * s.length_scale / s.velocity_scale;
+    s.steps = std::max(1L, static_cast<long>(std::ceil(steps * (1.0 - 1e-12))));
   } else {
     s.steps = spec.run.steps;
   }

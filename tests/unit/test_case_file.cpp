@@ -1,0 +1,396 @@
+// Case files, --set overrides and unit conversion. Bad input is checked through the real
+// program (exit status 2, the message names the key and the line, no output folder);
+// numbers are checked in-process against the formulas they come from.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/progress.hpp"
+#include "io/case_file.hpp"
+#include "io/units.hpp"
+
+using namespace thermosed;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A scratch folder per test, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    static int counter = 0;
+    path_ = fs::temp_directory_path() /
+            ("thermosed_case_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+  fs::path write(const std::string& name, const std::string& text) const {
+    const fs::path p = path_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+
+ private:
+  fs::path path_;
+};
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+// Runs `thermosed run <case> --out <dir>/o <extra...>`.
+Result runThermosed(const TempDir& dir, const fs::path& case_file, const std::vector<std::string>& extra = {}) {
+  std::string cmd = shellQuote(THERMOSED_BINARY) + " run " + shellQuote(case_file.string()) + " --out " +
+                    shellQuote((dir.path() / "o").string());
+  for (const auto& a : extra) cmd += " " + shellQuote(a);
+  cmd += " >" + shellQuote((dir.path() / "stdout").string()) + " 2>" + shellQuote((dir.path() / "stderr").string());
+  const int raw = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = readFile(dir.path() / "stdout");
+  r.err = readFile(dir.path() / "stderr");
+  return r;
+}
+
+// A small valid case; line numbers matter to the tests below (line 1 is "[case]").
+const char* kValidCase =
+    "[case]\n"                        // 1
+    "name = \"unit-test\"\n"          // 2
+    "[domain]\n"                      // 3
+    "nx = 16\n"                       // 4
+    "ny = 8\n"                        // 5
+    "[fluid]\n"                       // 6
+    "units = \"lattice\"\n"           // 7
+    "tau = 0.8\n"                     // 8
+    "[boundary.left]\n"               // 9
+    "flow = \"periodic\"\n"           // 10
+    "[boundary.right]\n"              // 11
+    "flow = \"periodic\"\n"           // 12
+    "[run]\n"                         // 13
+    "steps = 10\n";                   // 14
+
+std::string replaceLine(std::string text, int line, const std::string& replacement) {
+  std::size_t start = 0;
+  for (int k = 1; k < line; ++k) start = text.find('\n', start) + 1;
+  const std::size_t end = text.find('\n', start);
+  return text.replace(start, end - start, replacement);
+}
+
+// Every bad case: exit status 2, stderr names `key` and `location`, nothing written.
+void expectRejected(const std::string& text, const std::vector<std::string>& extra, const std::string& key,
+                    const std::string& location) {
+  TempDir dir;
+  const fs::path file = dir.write("case.toml", text);
+  const Result r = runThermosed(dir, file, extra);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(key), std::string::npos) << "stderr: " << r.err;
+  EXPECT_NE(r.err.find(location), std::string::npos) << "stderr: " << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "o")) << "a rejected case must not create its output folder";
+}
+
+std::string at(int line) { return "case.toml:" + std::to_string(line) + ":"; }
+
+}  // namespace
+
+// ----------------------------------------------------------------------------------------
+// Bad input through the program
+
+TEST(CaseFileErrors, UnknownKeyNamesKeyAndLine) {
+  // A typo must not be silently ignored: "viscosty" on line 8 of [fluid].
+  expectRejected(replaceLine(kValidCase, 8, "tau = 0.8\nviscosty = 1e-6"), {}, "fluid.viscosty", at(9));
+}
+
+TEST(CaseFileErrors, WrongTypeNamesKeyAndLine) {
+  expectRejected(replaceLine(kValidCase, 4, "nx = \"16\""), {}, "domain.nx = \"16\": must be an integer", at(4));
+}
+
+TEST(CaseFileErrors, MissingFile) {
+  TempDir dir;
+  const Result r = runThermosed(dir, dir.path() / "no-such-case.toml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no-such-case.toml"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "o"));
+}
+
+TEST(CaseFileErrors, TauAtOneHalf) {
+  // nu = (tau - 1/2)/3 (ZH16 Eq. 3) must be positive, so tau = 0.5 is impossible.
+  expectRejected(replaceLine(kValidCase, 8, "tau = 0.5"), {}, "fluid.tau = 0.5", at(8));
+}
+
+TEST(CaseFileErrors, NegativeReynoldsThroughSet) {
+  // tau_f = 3 u_c L_c / Re + 1/2 > 1/2 for any Re > 0, so a negative Re is rejected at its key.
+  const std::string text = replaceLine(replaceLine(kValidCase, 7, "units = \"dimensionless\""), 8, "reynolds = 10");
+  expectRejected(text, {"--set", "fluid.reynolds=-3"}, "fluid.reynolds = -3: must be positive", "--set");
+}
+
+TEST(CaseFileErrors, NegativeSize) {
+  // The example of the brief, verbatim.
+  expectRejected(replaceLine(kValidCase, 4, "nx = -5"), {}, "domain.nx = -5: must be a positive integer", at(4));
+}
+
+TEST(CaseFileErrors, UnknownSetKeyNamesSet) {
+  expectRejected(kValidCase, {"--set", "domain.nxx=32"}, "domain.nxx", "--set");
+}
+
+TEST(CaseFileErrors, UnknownSetTableNamesSet) {
+  expectRejected(kValidCase, {"--set", "fluids.tau=0.7"}, "fluids", "--set");
+}
+
+TEST(CaseFileErrors, UnpairedPeriodic) {
+  // Periodicity wraps left onto right: one periodic side alone is meaningless.
+  expectRejected(replaceLine(kValidCase, 12, "flow = \"wall\""), {}, "boundary.left.flow", at(10));
+}
+
+TEST(CaseFileErrors, MissingRequiredKey) {
+  expectRejected(replaceLine(kValidCase, 5, ""), {}, "domain.ny: required key is missing", at(3));
+}
+
+TEST(CaseFileErrors, UnknownEnumValue) {
+  expectRejected(replaceLine(kValidCase, 10, "flow = \"periodc\""), {}, "boundary.left.flow = \"periodc\"", at(10));
+}
+
+TEST(CaseFileErrors, MachAboveLimit) {
+  // Ma = u / c_s with c_s = 1/sqrt(3): a wall at 0.2 gives Ma = 0.346 > 0.3.
+  const std::string text = std::string(kValidCase) + "[boundary.top]\nvelocity = [0.2, 0.0]\n";
+  expectRejected(text, {}, "boundary.top.velocity", at(16));
+}
+
+TEST(CaseFileErrors, InvalidToml) {
+  expectRejected(replaceLine(kValidCase, 5, "ny = = 8"), {}, "invalid TOML", at(5));
+}
+
+// ----------------------------------------------------------------------------------------
+// Numbers
+
+TEST(UnitConversion, ReynoldsGivesTauExactly) {
+  // ZH16 Eq. 3: tau_f = L_c u_c / (Re c_s^2) + 1/2 = 3 * (0.05 * 40 / 20) + 0.5 = 0.8.
+  const CaseSpec spec = parseCaseText(
+      "[case]\nname = \"re\"\n[domain]\nnx = 80\nny = 40\n"
+      "[fluid]\nreynolds = 20\nvelocity_scale = 0.05\nlength_scale = 40\n",
+      "re.toml");
+  const LatticeSetup s = convertUnits(spec);
+  EXPECT_EQ(s.lattice.tau_f, 0.8);
+  EXPECT_DOUBLE_EQ(s.nu, 0.1);
+  EXPECT_DOUBLE_EQ(s.reynolds, 20.0);
+  EXPECT_FALSE(s.lattice.thermal);  // no [heat] table, no g populations
+}
+
+TEST(UnitConversion, LengthScaleDefaultsToNy) {
+  // fluid.length_scale absent: L_c = ny, so nu = 0.05 * 40 / 20 with ny = 40.
+  const CaseSpec spec = parseCaseText("[case]\nname = \"re\"\n[domain]\nnx = 80\nny = 40\n[fluid]\nreynolds = 20\n",
+                                      "re.toml");
+  EXPECT_DOUBLE_EQ(convertUnits(spec).lattice.tau_f, 0.8);
+}
+
+const char* kNaturalConvection =
+    "[case]\nname = \"nc\"\n[domain]\nnx = 64\nny = 64\n"
+    "[heat]\nprandtl = 0.71\nrayleigh = 1e4\nbuoyancy_velocity = 0.08\nreference_temperature = 0.5\n"
+    "[boundary.left]\nthermal = \"temperature\"\ntemperature = 1.0\n"
+    "[boundary.right]\nthermal = \"temperature\"\ntemperature = 0.0\n";
+
+TEST(UnitConversion, NaturalConvectionViscosityAndBuoyancy) {
+  // physics.md Sec. 2.7: nu = U_b L sqrt(Pr / Ra), alpha = nu / Pr; Sec. 2.5 with
+  // g beta = Ra nu alpha / (L^3 dT) and gravity -y, buoyancy = (0, +g beta).
+  const LatticeSetup s = convertUnits(parseCaseText(kNaturalConvection, "nc.toml"));
+  const double nu = 0.08 * 64 * std::sqrt(0.71 / 1e4);
+  const double alpha = nu / 0.71;
+  EXPECT_DOUBLE_EQ(s.nu, nu);
+  EXPECT_DOUBLE_EQ(s.alpha, alpha);
+  EXPECT_DOUBLE_EQ(s.lattice.tau_f, 3 * nu + 0.5);
+  EXPECT_DOUBLE_EQ(s.lattice.tau_g, 3 * alpha + 0.5);
+  EXPECT_DOUBLE_EQ(s.lattice.buoyancy.y(), 1e4 * nu * alpha / (64.0 * 64.0 * 64.0));
+  EXPECT_EQ(s.lattice.buoyancy.x(), 0.0);
+  // The same g beta is U_b^2 / (L dT): the buoyancy velocity is recovered.
+  EXPECT_NEAR(s.buoyancy_velocity, 0.08, 1e-12);
+  EXPECT_TRUE(s.lattice.thermal);
+  EXPECT_EQ(s.lattice.reference_temperature, 0.5);
+  // Ma = U_b / c_s = 0.08 sqrt(3) = 0.139 > 0.1: a warning, not an error.
+  EXPECT_NEAR(s.mach, 0.08 * std::sqrt(3.0), 1e-12);
+  EXPECT_EQ(s.mach_source, "heat.buoyancy_velocity");
+  EXPECT_FALSE(s.warnings.empty());
+}
+
+TEST(UnitConversion, GrashofMeansRaEqualsGrPr) {
+  // ZH16 Eq. 4: Gr = Ra / Pr, so Gr = 1e4 / 0.71 must reproduce the Ra = 1e4 case.
+  std::string text = kNaturalConvection;
+  text.replace(text.find("rayleigh = 1e4"), 14, "grashof = 14084.507042253521");
+  const LatticeSetup a = convertUnits(parseCaseText(kNaturalConvection, "nc.toml"));
+  const LatticeSetup b = convertUnits(parseCaseText(text, "nc.toml"));
+  EXPECT_NEAR(b.nu, a.nu, 1e-12 * a.nu);
+  EXPECT_NEAR(b.rayleigh, 1e4, 1e-6);
+}
+
+TEST(CaseSet, OverridesValueAndLengthScaleFollowsNy) {
+  // --set heat.rayleigh=1e5 --set domain.ny=128: L (heat.length_scale, absent) follows ny,
+  // so nu = U_b * 128 * sqrt(Pr / 1e5).
+  const CaseSpec spec = parseCaseText(kNaturalConvection, "nc.toml",
+                                      {"heat.rayleigh=1e5", "domain.nx=128", "domain.ny=128"});
+  EXPECT_EQ(spec.nx, 128);
+  EXPECT_EQ(spec.heat.length_scale, 128.0);
+  EXPECT_EQ(*spec.heat.rayleigh, 1e5);
+  EXPECT_DOUBLE_EQ(convertUnits(spec).nu, 0.08 * 128 * std::sqrt(0.71 / 1e5));
+  EXPECT_EQ(spec.origins.at("heat.rayleigh").file, "--set");
+}
+
+TEST(CaseSet, BareWordIsAString) {
+  // "trt" is not valid TOML on its own; it is taken as the string "trt".
+  const CaseSpec spec = parseCaseText(kValidCase, "case.toml", {"fluid.collision=trt", "run.steps=1e3"});
+  EXPECT_EQ(spec.fluid.collision, Collision::TRT);
+  EXPECT_EQ(spec.run.steps, 1000);  // an integral float from --set is accepted for an integer key
+}
+
+TEST(CaseSet, CreatesMissingTable) {
+  // --set can add a table the file does not have: [heat] then exists, so the lattice is thermal.
+  const CaseSpec spec = parseCaseText(kValidCase, "case.toml", {"heat.tau=0.9"});
+  EXPECT_TRUE(spec.heat.enabled);
+  EXPECT_TRUE(convertUnits(spec).lattice.thermal);
+}
+
+TEST(CaseSet, OverrideThroughTheProgram) {
+  // End to end: the override reaches summary.json's `case` object.
+  TempDir dir;
+  const fs::path file = dir.write("case.toml", kValidCase);
+  const Result r = runThermosed(dir, file, {"--set", "domain.nx=12", "--steps", "3", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string summary = readFile(dir.path() / "o" / "summary.json");
+  EXPECT_NE(summary.find("\"nx\": 12"), std::string::npos) << summary;
+}
+
+TEST(UnitConversion, PhysicalUnitsWorkedExample) {
+  // physics.md Sec. 2.7 (OpenLB dkt2d): dx = 1e-4 m, dt = 5e-4 s, nu = 1e-6 m^2/s give
+  // tau_f = 0.5 + 3 nu dt / dx^2 = 0.65; and tau = 0.65 gives dt = 5e-4 s back.
+  const std::string base =
+      "[case]\nname = \"dkt\"\n[domain]\nnx = 200\nny = 800\ndx = 1e-4\n"
+      "[fluid]\nunits = \"physical\"\nviscosity = 1e-6\n";
+  const LatticeSetup a = convertUnits(parseCaseText(base + "time_step = 5e-4\n", "dkt.toml"));
+  EXPECT_NEAR(a.lattice.tau_f, 0.65, 1e-12);
+  const LatticeSetup b = convertUnits(parseCaseText(base + "tau = 0.65\n", "dkt.toml"));
+  EXPECT_NEAR(b.dt, 5e-4, 1e-15);
+  EXPECT_EQ(b.lattice.tau_f, 0.65);
+}
+
+TEST(UnitConversion, CouetteCaseWallSpeedInLatticeUnits) {
+  // cases/couette.toml: U = 1e-3 m/s, dx = 1e-4 m, dt = (0.8 - 0.5) (1e-4)^2 / (3e-6) = 1e-3 s,
+  // so u_lat = U dt / dx = 0.01; run.time = 10 H/U = 10 * 32 / 0.01 steps.
+  const LatticeSetup s = convertUnits(loadCase(THERMOSED_SOURCE_DIR "/cases/couette.toml"));
+  EXPECT_NEAR(s.dt, 1e-3, 1e-15);
+  EXPECT_NEAR(s.lattice.boundaries.flowAt(Side::Top).velocity.x(), 0.01, 1e-12);
+  EXPECT_EQ(s.steps, 32000);
+  EXPECT_NEAR(s.reynolds, 3.2, 1e-9);  // U H / nu = 1e-3 * 3.2e-3 / 1e-6
+}
+
+TEST(UnitConversion, ShippedCasesLoad) {
+  for (const char* name : {"natural-convection-cavity", "poiseuille", "couette", "conduction"}) {
+    const std::string path = std::string(THERMOSED_SOURCE_DIR) + "/cases/" + name + ".toml";
+    EXPECT_NO_THROW(convertUnits(loadCase(path))) << path;
+  }
+}
+
+TEST(InitialState, LinearAndTaylorGreen) {
+  // linear-x between T_left = 1 and T_right = 0 with half-way walls: T = 1 - (x + 1/2) / nx.
+  CaseSpec spec = parseCaseText(std::string(kNaturalConvection) + "[initial]\ntemperature_profile = \"linear-x\"\n",
+                                "nc.toml");
+  LatticeSetup s = convertUnits(spec);
+  EXPECT_DOUBLE_EQ(initialState(spec, s, 0, 5).T, 1.0 - 0.5 / 64);
+  EXPECT_DOUBLE_EQ(initialState(spec, s, 63, 5).T, 1.0 - 63.5 / 64);
+  // Taylor-Green (physics.md Sec. 6.3) on a square box: u = -U cos(kx) sin(ky), v = U sin(kx) cos(ky).
+  spec = parseCaseText(std::string(kValidCase) +
+                           "[initial]\nvelocity_profile = \"taylor-green\"\nvelocity_amplitude = 0.01\n",
+                       "tg.toml", {"domain.ny=16"});
+  s = convertUnits(spec);
+  const double k = 2 * std::numbers::pi / 16;
+  const NodeMoments m = initialState(spec, s, 3, 5);
+  EXPECT_NEAR(m.ux, -0.01 * std::cos(k * 3) * std::sin(k * 5), 1e-15);
+  EXPECT_NEAR(m.uy, 0.01 * std::sin(k * 3) * std::cos(k * 5), 1e-15);
+}
+
+TEST(CaseJson, EveryDefaultIsFilled) {
+  const std::string j = caseToJson(parseCaseText(kValidCase, "case.toml")).dump();
+  for (const char* key : {"\"tau\": 0.8", "\"collision\": \"bgk\"", "\"steady_tolerance\": 0", "\"format\": \"vti\"",
+                          "\"flow\": \"periodic\"", "\"views\""})
+    EXPECT_NE(j.find(key), std::string::npos) << key << " missing in " << j;
+}
+
+TEST(CaseRegistry, FeatureTableHook) {
+  // A later feature's [[probe]] array: parsed in order, unknown keys located by element.
+  struct Probes {
+    std::vector<Eigen::Vector2d> at;
+  };
+  registerCaseTable({"probe", true,
+                     [](TableReader& t, CaseSpec& spec) {
+                       Eigen::Vector2d p(0, 0);
+                       t.require("position");
+                       t.read("position", p);
+                       if (p.x() < 0 || p.x() > spec.nx - 1) t.fail("position", "is outside the domain");
+                       spec.extensions.get<Probes>().at.push_back(p);
+                     },
+                     nullptr, nullptr});
+  const std::string base = std::string(kValidCase) + "[[probe]]\nposition = [1, 2]\n[[probe]]\nposition = [3, 4]\n";
+  const CaseSpec spec = parseCaseText(base, "case.toml");
+  ASSERT_NE(spec.extensions.find<Probes>(), nullptr);
+  EXPECT_EQ(spec.extensions.find<Probes>()->at.size(), 2u);
+  try {
+    parseCaseText(base + "colour = 1\n", "case.toml");
+    FAIL() << "unknown key accepted";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.key(), "probe[1].colour");
+    EXPECT_EQ(e.line(), 19);
+  }
+  try {
+    parseCaseText(base, "case.toml", {"probe[0].position=[99, 0]"});
+    FAIL() << "outside position accepted";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(std::string(e.what()), "--set: probe[0].position = [99, 0]: is outside the domain");
+  }
+}
+
+TEST(ProgressReporter, PlainLinesAndQuiet) {
+  // Not a terminal: no '\r' redraws; quiet: nothing at all.
+  std::FILE* f = std::tmpfile();
+  {
+    Progress p(100, 1000, false, f, false);
+    p.update(50);
+    p.finish();
+    EXPECT_NE(p.statusText().find("50/100"), std::string::npos);
+  }
+  {
+    Progress q(100, 1000, true, f, true);
+    q.update(100);
+    q.finish();
+  }
+  std::rewind(f);
+  char buf[256] = {0};
+  const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+  std::fclose(f);
+  EXPECT_EQ(std::string(buf, n).find('\r'), std::string::npos);
+  EXPECT_EQ(formatDuration(3723), "1:02:03");
+  EXPECT_EQ(formatDuration(7), "0:07");
+}
