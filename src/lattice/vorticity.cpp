@@ -18,7 +18,7 @@ void computeVorticity(MacroFields& m) {
     if (y == ny - 1) return (3 * a[m.index(x, y)] - 4 * a[m.index(x, y - 1)] + a[m.index(x, y - 2)]) / 2;
     return (a[m.index(x, y + 1)] - a[m.index(x, y - 1)]) / 2;
   };
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (static_cast<long>(nx) * ny >= 32768)
   for (int y = 0; y < ny; ++y)
     for (int x = 0; x < nx; ++x) m.vorticity[m.index(x, y)] = ddx(m.uy, x, y) - ddy(m.ux, x, y);
 }

@@ -73,6 +73,20 @@ std::map<std::string, double> Simulation::diagnostics() const {
   return out;
 }
 
+namespace {
+
+// A relaxation time this close to 1/2 makes BGK (and marginally TRT) unstable.
+std::string relaxationCause(const LatticeConfig& cfg) {
+  std::ostringstream os;
+  if (cfg.tau_f < 0.52 && cfg.collision == Collision::BGK)
+    os << "tau_f = " << cfg.tau_f << " is too close to 0.5 for BGK (use fluid.collision = \"trt\", more nodes or a lower Reynolds number)";
+  else if (cfg.thermal && cfg.tau_g < 0.52 && cfg.thermal_collision == Collision::BGK)
+    os << "tau_g = " << cfg.tau_g << " is too close to 0.5 for BGK (use heat.collision = \"trt\" or a lower Peclet number)";
+  return os.str();
+}
+
+}  // namespace
+
 HealthReport Simulation::checkHealth(double max_mach) const {
   HealthReport h;
   MacroFields m;
@@ -91,10 +105,9 @@ HealthReport Simulation::checkHealth(double max_mach) const {
                                 std::isfinite(m.density[i]);
         os << "step " << stepsDone() << ": " << (heat_first ? "temperature" : "flow")
            << " became non-finite at node (" << x << ", " << y << "); probable cause: ";
-        if (cfg.tau_f < 0.52 && cfg.collision == Collision::BGK)
-          os << "tau_f = " << cfg.tau_f << " is too close to 0.5 for BGK (use fluid.collision = \"trt\" or a coarser time step)";
-        else if (cfg.thermal && cfg.tau_g < 0.52 && cfg.thermal_collision == Collision::BGK)
-          os << "tau_g = " << cfg.tau_g << " is too close to 0.5 for BGK (use heat.collision = \"trt\" or a lower Prandtl/Peclet number)";
+        const std::string tau_cause = relaxationCause(cfg);
+        if (!tau_cause.empty())
+          os << tau_cause;
         else
           os << "the flow outran the lattice (lattice Mach " << std::sqrt(3.0 * u2max)
              << " or more before the blow-up); lower the velocity scale or refine the grid";
@@ -115,7 +128,12 @@ HealthReport Simulation::checkHealth(double max_mach) const {
     std::ostringstream os;
     os << "step " << stepsDone() << ": lattice Mach number " << h.max_mach << " at node (" << wx << ", " << wy
        << ") exceeds run.max_mach = " << max_mach
-       << "; probable cause: the velocity scale is too high for the lattice (compressibility error grows as Ma^2)";
+       << "; probable cause: ";
+    const std::string tau_cause = relaxationCause(cfg);
+    if (!tau_cause.empty())
+      os << "the flow is going unstable because " << tau_cause;
+    else
+      os << "the velocity scale is too high for the lattice (compressibility error grows as Ma^2)";
     h.ok = false;
     h.message = os.str();
   }
