@@ -2,6 +2,8 @@
 
 #include <toml++/toml.h>
 
+#include "io/case_file_toml.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -425,6 +427,13 @@ std::vector<TableReader> TableReader::tables(const std::string& key) {
     state_->children.push_back(out.back());
   }
   return out;
+}
+
+const toml::table* tomlTable(TableReader& reader) {
+  TableReader::State& s = reader.state();
+  if (s.table)
+    for (auto&& [k, v] : *s.table) s.used.insert(std::string(k.str()));
+  return s.table;
 }
 
 void TableReader::finish() const {
@@ -1077,6 +1086,18 @@ CaseSpec parseCaseText(const std::string& text, const std::string& source_name, 
     if (!it->array && !v.is_table()) ctx.fail(key, &v, "must be a table [" + key + "]");
   }
 
+  // A parser that throws something other than a CaseError is located at its table.
+  auto parseTable = [&](const CaseTable& t, TableReader& reader) {
+    try {
+      t.parse(reader, spec);
+    } catch (const CaseError&) {
+      throw;
+    } catch (const std::exception& e) {
+      const bool set = ctx.fromSet(reader.path()) && reader.line() == 0;
+      throw CaseError(set ? kSetOrigin : ctx.file, reader.line(), reader.path(), "", e.what());
+    }
+    reader.finish();
+  };
   auto makeState = [&](const std::string& path, const toml::table* table, int line) {
     auto st = std::make_shared<TableReader::State>();
     st->ctx = &ctx;
@@ -1095,13 +1116,11 @@ CaseSpec parseCaseText(const std::string& text, const std::string& source_name, 
         const std::string path = t.name + "[" + std::to_string(k) + "]";
         spec.origins[path] = ctx.origin(path, arr.get(k));
         TableReader reader(makeState(path, arr.get(k)->as_table(), lineOf(arr.get(k))));
-        t.parse(reader, spec);
-        reader.finish();
+        parseTable(t, reader);
       }
     } else {
       TableReader reader(makeState(t.name, node ? node->as_table() : nullptr, lineOf(node)));
-      t.parse(reader, spec);
-      reader.finish();
+      parseTable(t, reader);
     }
   }
   for (const auto& t : tables)

@@ -18,6 +18,8 @@
 //   registerCaseTable({"body", /*array=*/true, parseBody, bodiesToJson});
 // and one line in registerFeatureCaseTables() (src/io/case_tables.cpp) that calls the
 // feature's registration function, so that the table is known before any case is read.
+// A parser that already reads toml++ nodes can take them from tomlTable()
+// (io/case_file_toml.hpp); any std::exception it throws is reported at its table's line.
 // Tables are parsed in registration order (built-ins first: case, domain, fluid, heat,
 // boundary, initial, run, output, render), so a parser may use what earlier ones filled.
 #include <Eigen/Core>
@@ -116,6 +118,8 @@ class TableReader {
   // Reports keys no read asked for. Called for you on top-level tables and on tables
   // from table()/tables() once the top-level parser returns.
   void finish() const;
+
+  State& state() { return *state_; }  // for case_file.cpp / case_file_toml.hpp
 
  private:
   std::shared_ptr<State> state_;

@@ -16,6 +16,7 @@
 
 #include "app/progress.hpp"
 #include "io/case_file.hpp"
+#include "io/case_file_toml.hpp"
 #include "io/units.hpp"
 
 using namespace thermosed;
@@ -369,6 +370,24 @@ TEST(CaseRegistry, FeatureTableHook) {
     FAIL() << "outside position accepted";
   } catch (const CaseError& e) {
     EXPECT_EQ(std::string(e.what()), "--set: probe[0].position = [99, 0]: is outside the domain");
+  }
+}
+
+TEST(CaseRegistry, RawTomlParserErrorsAreLocated) {
+  // A parser written against toml++ directly: its std::runtime_error becomes a CaseError
+  // at the table's line (line 15 of the case below).
+  registerCaseTable({"legacy", false,
+                     [](TableReader& t, CaseSpec&) {
+                       const toml::table* raw = tomlTable(t);
+                       if (raw && raw->contains("bad")) throw std::runtime_error("key 'bad' is not allowed");
+                     },
+                     nullptr, nullptr});
+  EXPECT_NO_THROW(parseCaseText(std::string(kValidCase) + "[legacy]\nfine = 1\n", "case.toml"));
+  try {
+    parseCaseText(std::string(kValidCase) + "[legacy]\nbad = 1\n", "case.toml");
+    FAIL() << "legacy error lost";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(std::string(e.what()), "case.toml:15: legacy: key 'bad' is not allowed");
   }
 }
 
