@@ -28,6 +28,7 @@ struct Snapshot {
   double dx = 1.0;    // metres per lattice spacing
   double dt = 1.0;    // seconds per time step
   double density_scale = 1.0;  // kg/m^3 per unit of lattice density (rho_0); 1 keeps exports dimensionless
+  std::string temperature_unit;  // shown on colour bars, e.g. "K"; empty: the case's own units
   int nx = 0, ny = 0;
   bool thermal = false;
 

@@ -1,0 +1,48 @@
+#pragma once
+// A headless OpenGL 3.2+ core-profile context (OSMesa, llvmpipe) with a VTK render
+// window on it. Frames land in a plain RGBA buffer in memory, top row first.
+// One thread only: create, render and destroy it on the thread that draws.
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkSmartPointer.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+struct osmesa_context;
+
+namespace thermosed {
+
+class OffscreenContext {
+ public:
+  // Throws std::runtime_error when OSMesa cannot give a core-profile 3.2+ context or
+  // when the GL forwarding layer is not linked into this executable (gl_forward.hpp).
+  OffscreenContext(int width, int height);
+  ~OffscreenContext();
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  // Makes the context current on the calling thread (it stays current until destroyed).
+  void makeCurrent();
+  // Renders the window's renderers and waits until the pixels are in rgba().
+  void render();
+
+  vtkGenericOpenGLRenderWindow* window() const { return window_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // RGBA8, width*height*4 bytes, row 0 at the top of the image.
+  const std::uint8_t* rgba() const { return buffer_.data(); }
+  // The frame as tightly packed RGB8, row 0 at the top (what PNG and ffmpeg want).
+  void copyRgb(std::vector<std::uint8_t>& out) const;
+  // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM ...)", for logs and bench reports.
+  const char* glDescription() const { return description_.c_str(); }
+
+ private:
+  int width_, height_;
+  std::vector<std::uint8_t> buffer_;
+  osmesa_context* context_ = nullptr;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  std::string description_;
+};
+
+}  // namespace thermosed

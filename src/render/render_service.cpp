@@ -1,0 +1,154 @@
+#include "render/render_service.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <future>
+#include <stdexcept>
+
+#include "render/frame_writer.hpp"
+#include "render/offscreen_context.hpp"
+#include "render/scene_pipeline.hpp"
+
+namespace thermosed {
+
+RenderService::RenderService(const RenderSpec& spec, std::string frames_dir, std::string movie_path, int width,
+                             int height, bool every_frame)
+    : spec_(spec),
+      width_(width > 0 ? width : spec.width),
+      height_(height > 0 ? height : spec.height),
+      // A movie with dropped frames would play unevenly in simulation time.
+      buffer_(every_frame || !movie_path.empty() ? SnapshotBuffer::Mode::EveryFrame : SnapshotBuffer::Mode::LatestOnly,
+              2) {
+  if (width_ <= 0 || height_ <= 0) throw std::invalid_argument("render size must be positive");
+  SceneOptions::fromRenderSpec(spec_);  // reject bad views here, on the caller's thread
+  FrameWriter::Options w;
+  w.frames_dir = std::move(frames_dir);
+  w.movie_path = std::move(movie_path);
+  w.width = width_;
+  w.height = height_;
+  writer_ = std::make_unique<FrameWriter>(w);
+
+  // The context is made on the render thread (OpenGL contexts belong to one thread);
+  // wait for it so that a machine without OSMesa fails here, not silently later.
+  std::promise<void> ready;
+  auto started = ready.get_future();
+  thread_ = std::thread([this, &ready] { renderLoop(&ready); });
+  try {
+    started.get();
+  } catch (...) {
+    buffer_.close();
+    thread_.join();
+    writer_->finish();
+    throw;
+  }
+}
+
+RenderService::~RenderService() { finish(); }
+
+SnapshotRequest RenderService::request() const {
+  return ScenePipeline::request(SceneOptions::fromRenderSpec(spec_), spec_.trajectory_length);
+}
+
+void RenderService::publish(std::shared_ptr<const Snapshot> snapshot) {
+  if (finished_ || !snapshot) return;
+  if (buffer_.publish(std::move(snapshot))) {
+    std::lock_guard lock(stats_mutex_);
+    ++stats_.published;
+  }
+}
+
+void RenderService::fail(const std::string& message) {
+  {
+    std::lock_guard lock(stats_mutex_);
+    if (!stats_.error.empty()) return;
+    stats_.error = message;
+  }
+  std::fprintf(stderr, "thermosed render: %s; no further frames\n", message.c_str());
+  // A publisher waiting in every-frame mode must not hang on a dead renderer.
+  buffer_.close();
+}
+
+void RenderService::renderLoop(std::promise<void>* ready) {
+  std::unique_ptr<OffscreenContext> context;
+  std::unique_ptr<ScenePipeline> scene;
+  try {
+    context = std::make_unique<OffscreenContext>(width_, height_);
+    scene = std::make_unique<ScenePipeline>(context->window(), SceneOptions::fromRenderSpec(spec_));
+    {
+      std::lock_guard lock(stats_mutex_);
+      stats_.gl = context->glDescription();
+    }
+  } catch (...) {
+    ready->set_exception(std::current_exception());
+    return;
+  }
+  ready->set_value();  // `ready` lives on the constructor's stack: not touched after this
+
+  long index = 0;
+  while (auto snapshot = buffer_.take()) {
+    try {
+      const auto start = std::chrono::steady_clock::now();
+      scene->update(*snapshot);
+      context->render();
+      RgbFrame frame;
+      frame.width = width_;
+      frame.height = height_;
+      frame.index = index++;
+      context->copyRgb(frame.rgb);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      {
+        std::lock_guard lock(stats_mutex_);
+        ++stats_.rendered;
+        total_ms_ += ms;
+        total_update_ms_ += scene->lastUpdateMs();
+      }
+      // Blocks while the writer is behind; in live mode the buffer drops meanwhile.
+      writer_->push(std::move(frame));
+    } catch (const std::exception& e) {
+      fail(std::string("frame for step ") + std::to_string(snapshot->step) + " failed: " + e.what());
+      break;
+    }
+  }
+  // The GL objects go with their context, on this thread.
+  scene.reset();
+  context.reset();
+}
+
+void RenderService::finish() {
+  if (finished_.exchange(true)) return;
+  buffer_.close();
+  if (thread_.joinable()) thread_.join();
+  if (writer_) writer_->finish();
+  if (writer_) {
+    const auto w = writer_->stats();
+    if (!w.error.empty()) {
+      std::lock_guard lock(stats_mutex_);
+      if (stats_.error.empty()) {
+        stats_.error = w.error;
+        std::fprintf(stderr, "thermosed render: %s\n", w.error.c_str());
+      }
+    }
+  }
+}
+
+RenderStats RenderService::stats() const {
+  RenderStats s;
+  {
+    std::lock_guard lock(stats_mutex_);
+    s = stats_;
+    if (s.rendered > 0) {
+      s.mean_ms_per_frame = total_ms_ / s.rendered;
+      s.mean_update_ms = total_update_ms_ / s.rendered;
+    }
+  }
+  s.dropped = buffer_.stats().dropped;
+  if (writer_) {
+    const auto w = writer_->stats();
+    s.written = w.frames;
+    s.mean_encode_ms = w.mean_encode_ms;
+    if (s.error.empty()) s.error = w.error;
+  }
+  return s;
+}
+
+}  // namespace thermosed

@@ -1,0 +1,622 @@
+#include "render/scene_pipeline.hpp"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkGlyphSource2D.h>
+#include <vtkImageActor.h>
+#include <vtkImageData.h>
+#include <vtkImageMapToColors.h>
+#include <vtkImageMapper3D.h>
+#include <vtkImageProperty.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPointGaussianMapper.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "render/colormap.hpp"
+#include "render/shader_source.hpp"
+
+namespace thermosed {
+namespace {
+
+// Pixel margins inside each view: the title row above, the colour bar below.
+constexpr int kTopMargin = 30, kBottomMargin = 62, kSideMargin = 10;
+constexpr double kBackground[3] = {0.075, 0.082, 0.098};
+constexpr double kTextColor[3] = {0.90, 0.91, 0.93};
+// Depth order in a 2D scene: field, then trails, arrows, then particles nearest the camera.
+constexpr double kZTrails = 0.1, kZGlyphs = 0.2, kZParticles = 0.3, kCameraZ = 100.0;
+
+bool isPhysical(const Snapshot& s) { return s.dx != 1.0 || s.dt != 1.0; }
+
+void fillLut(vtkLookupTable* lut, ColorMap map) {
+  lut->SetNumberOfTableValues(256);
+  lut->Build();
+  for (int i = 0; i < 256; ++i) {
+    const auto c = colorAt(map, i / 255.0);
+    lut->SetTableValue(i, c[0], c[1], c[2], 1.0);
+  }
+  lut->SetNanColor(1.0, 0.0, 1.0, 1.0);  // a blown-up run shows magenta, not a plausible colour
+}
+
+void styleText(vtkTextProperty* p, int size) {
+  p->SetFontSize(size);
+  p->SetColor(kTextColor[0], kTextColor[1], kTextColor[2]);
+  p->SetFontFamilyToArial();
+  p->BoldOff();
+  p->ItalicOff();
+  p->ShadowOff();
+}
+
+// Symmetric robust extent of |v|: the 99.5th percentile over a strided sample, so that a
+// few singular corner nodes do not wash out the whole vorticity picture.
+double robustAbsMax(const std::vector<double>& v) {
+  if (v.empty()) return 0.0;
+  const size_t stride = std::max<size_t>(1, v.size() / 65536);
+  std::vector<double> a;
+  a.reserve(v.size() / stride + 1);
+  for (size_t i = 0; i < v.size(); i += stride)
+    if (std::isfinite(v[i])) a.push_back(std::abs(v[i]));
+  if (a.empty()) return 0.0;
+  const size_t k = std::min(a.size() - 1, static_cast<size_t>(0.995 * static_cast<double>(a.size())));
+  std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(k), a.end());
+  return a[k];
+}
+
+struct ViewState {
+  std::string wanted;  // what the user asked for
+  std::string shown;   // what it shows now
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkFloatArray> values;
+  vtkNew<vtkImageData> image;
+  vtkNew<vtkLookupTable> lut;
+  vtkNew<vtkImageMapToColors> colors;
+  vtkNew<vtkImageActor> field;
+  vtkNew<vtkScalarBarActor> bar;
+  vtkNew<vtkTextActor> title;
+  vtkNew<vtkTextActor> unit;  // the colour bar's quantity and unit, left of the bar
+  ColorMap map = ColorMap::Inferno;
+  double lo = 0, hi = 1;        // smoothed range shown on the bar
+  bool has_range = false;
+  // Viewport in pixels from the bottom-left, and the camera's world units per pixel.
+  int px = 0, py = 0, pw = 0, ph = 0;
+  double focal_x = 0, focal_y = 0, world_per_pixel = 1;
+};
+
+}  // namespace
+
+void SceneOptions::validate() const {
+  if (views.empty()) throw std::invalid_argument("[render].views is empty");
+  for (const auto& v : views)
+    if (v != "temperature" && v != "vorticity" && v != "speed")
+      throw std::invalid_argument("unknown render view \"" + v + "\" (temperature, vorticity, speed)");
+  if (particle_color != "temperature" && particle_color != "heat_rate" && particle_color != "fixed")
+    throw std::invalid_argument("unknown [render].particle_color \"" + particle_color +
+                                "\" (temperature, heat_rate, fixed)");
+}
+
+SceneOptions SceneOptions::fromRenderSpec(const RenderSpec& spec) {
+  SceneOptions o;
+  o.views = spec.views;
+  o.particle_color = spec.particle_color;
+  o.glyphs = spec.glyphs;
+  o.validate();
+  return o;
+}
+
+SnapshotRequest ScenePipeline::request(const SceneOptions& options, int trajectory_length) {
+  SnapshotRequest r;
+  for (const auto& v : options.views) {
+    if (v == "temperature") r.temperature = true;
+    if (v == "vorticity") r.vorticity = true;
+    // Speed is also the fallback of a temperature view in an isothermal case.
+    if (v == "speed" || v == "temperature") r.velocity = true;
+  }
+  if (options.glyphs) r.velocity = true;
+  if (options.particle_color == "temperature") r.temperature = true;
+  r.particles = true;
+  r.trajectory_length = std::max(0, trajectory_length);
+  return r;
+}
+
+struct ScenePipeline::Impl {
+  vtkRenderWindow* window;
+  SceneOptions options;
+  std::vector<std::unique_ptr<ViewState>> views;
+  int nx = -1, ny = -1, width = 0, height = 0;
+  double update_ms = 0;
+
+  vtkNew<vtkRenderStepsPass> render_steps;
+  vtkNew<vtkRenderer> overlay;
+  vtkNew<vtkTextActor> annotation;
+
+  vtkNew<vtkPolyData> particles;
+  vtkNew<vtkPoints> particle_points;
+  vtkNew<vtkFloatArray> particle_radius;
+  vtkNew<vtkUnsignedCharArray> particle_colors;
+  vtkNew<vtkPointGaussianMapper> particle_mapper;
+  vtkNew<vtkActor> particle_actor;
+
+  vtkNew<vtkPolyData> trails;
+  vtkNew<vtkPoints> trail_points;
+  vtkNew<vtkCellArray> trail_lines;
+  vtkNew<vtkUnsignedCharArray> trail_colors;
+  vtkNew<vtkPolyDataMapper> trail_mapper;
+  vtkNew<vtkActor> trail_actor;
+
+  vtkNew<vtkPolyData> arrows;
+  vtkNew<vtkPoints> arrow_points;
+  vtkNew<vtkFloatArray> arrow_vectors;
+  vtkNew<vtkGlyphSource2D> arrow_shape;
+  vtkNew<vtkGlyph3DMapper> arrow_mapper;
+  vtkNew<vtkActor> arrow_actor;
+
+  Impl(vtkRenderWindow* w, SceneOptions o) : window(w), options(std::move(o)) {
+    options.validate();
+    window->SetNumberOfLayers(2);
+    setupParticles();
+    setupTrails();
+    setupArrows();
+    for (const auto& name : options.views) {
+      auto v = std::make_unique<ViewState>();
+      v->wanted = v->shown = name;
+      setupView(*v);
+      views.push_back(std::move(v));
+    }
+    overlay->SetLayer(1);
+    overlay->InteractiveOff();
+    overlay->SetViewport(0, 0, 1, 1);
+    styleText(annotation->GetTextProperty(), 15);
+    annotation->GetTextProperty()->SetJustificationToRight();
+    annotation->GetTextProperty()->SetVerticalJustificationToTop();
+    annotation->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    overlay->AddActor2D(annotation);
+    window->AddRenderer(overlay);
+  }
+
+  void setupView(ViewState& v) {
+    v.renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
+    v.renderer->InteractiveOff();
+    // Plain alpha blending in draw order. Without a pass of its own VTK 9.1 draws
+    // translucent props (trails, disc edges) with order-independent translucency,
+    // whose extra full-frame buffers cost about 20 ms a frame on llvmpipe; a 2D scene
+    // with a fixed depth order does not need it.
+    v.renderer->UseDepthPeelingOff();
+    v.renderer->SetPass(render_steps);
+    v.values->SetName("field");
+    v.image->GetPointData()->SetScalars(v.values);
+    v.map = v.wanted == "temperature" ? ColorMap::Inferno
+            : v.wanted == "speed"     ? ColorMap::Viridis
+                                      : ColorMap::CoolWarm;
+    fillLut(v.lut, v.map);
+    v.colors->SetInputData(v.image);
+    v.colors->SetLookupTable(v.lut);
+    v.colors->SetOutputFormatToRGB();
+    v.field->GetMapper()->SetInputConnection(v.colors->GetOutputPort());
+    v.field->GetMapper()->BorderOn();  // draw whole cells: node i covers [i - 1/2, i + 1/2]
+    v.field->SetInterpolate(options.interpolate);
+    v.field->GetProperty()->SetInterpolationType(options.interpolate ? VTK_LINEAR_INTERPOLATION
+                                                                     : VTK_NEAREST_INTERPOLATION);
+    v.renderer->AddViewProp(v.field);
+
+    v.renderer->AddActor(trail_actor);
+    v.renderer->AddActor(arrow_actor);
+    v.renderer->AddActor(particle_actor);
+
+    v.bar->SetLookupTable(v.lut);
+    v.bar->SetOrientationToHorizontal();
+    v.bar->SetNumberOfLabels(5);
+    v.bar->SetLabelFormat("%.4g");
+    v.bar->SetTitle(" ");  // the unit is a separate text left of the bar: VTK would overlap it with the labels
+    v.bar->UnconstrainedFontSizeOn();
+    v.bar->SetTextPositionToPrecedeScalarBar();
+    v.bar->SetBarRatio(0.30);
+    v.bar->DrawFrameOff();
+    v.bar->DrawBackgroundOff();
+    v.bar->SetMaximumNumberOfColors(256);
+    styleText(v.bar->GetTitleTextProperty(), 14);
+    styleText(v.bar->GetLabelTextProperty(), 12);
+    v.renderer->AddActor2D(v.bar);
+
+    styleText(v.unit->GetTextProperty(), 14);
+    v.unit->GetTextProperty()->SetJustificationToRight();
+    v.unit->GetTextProperty()->SetVerticalJustificationToCentered();
+    v.unit->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    v.renderer->AddActor2D(v.unit);
+
+    styleText(v.title->GetTextProperty(), 16);
+    v.title->GetTextProperty()->BoldOn();
+    v.title->GetTextProperty()->SetVerticalJustificationToTop();
+    v.title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    v.renderer->AddActor2D(v.title);
+
+    vtkCamera* cam = v.renderer->GetActiveCamera();
+    cam->ParallelProjectionOn();
+    cam->SetViewUp(0, 1, 0);
+    window->AddRenderer(v.renderer);
+  }
+
+  void setupParticles() {
+    particle_points->SetDataTypeToFloat();
+    particles->SetPoints(particle_points);
+    particle_radius->SetName("radius");
+    particle_colors->SetName("colors");
+    particle_colors->SetNumberOfComponents(4);
+    particles->GetPointData()->AddArray(particle_radius);
+    particles->GetPointData()->SetScalars(particle_colors);
+    particle_mapper->SetInputData(particles);
+    particle_mapper->SetScaleArray("radius");
+    particle_mapper->SetScaleFactor(1.0);  // the splat radius is the particle radius in lattice units
+    particle_mapper->SetSplatShaderCode(shaderSource("particle_disc.glsl").c_str());
+    particle_mapper->SetTriangleScale(1.0);  // the shader draws nothing beyond one radius
+    particle_mapper->EmissiveOff();          // opaque discs, not additive light
+    particle_mapper->SetColorModeToDirectScalars();
+    particle_mapper->ScalarVisibilityOn();
+    particle_actor->SetMapper(particle_mapper);
+    auto* p = particle_actor->GetProperty();
+    p->SetAmbient(1.0);  // flat colours: lighting a 2D disc would only darken it
+    p->SetDiffuse(0.0);
+    p->SetSpecular(0.0);
+    particle_actor->SetPosition(0, 0, kZParticles);
+    particle_actor->SetVisibility(false);
+  }
+
+  void setupTrails() {
+    trail_points->SetDataTypeToFloat();
+    trails->SetPoints(trail_points);
+    trails->SetLines(trail_lines);
+    trail_colors->SetNumberOfComponents(4);
+    trail_colors->SetName("colors");
+    trails->GetPointData()->SetScalars(trail_colors);
+    trail_mapper->SetInputData(trails);
+    trail_mapper->SetColorModeToDirectScalars();
+    trail_mapper->ScalarVisibilityOn();
+    trail_actor->SetMapper(trail_mapper);
+    auto* p = trail_actor->GetProperty();
+    p->SetAmbient(1.0);
+    p->SetDiffuse(0.0);
+    p->SetLineWidth(1.0);  // wider lines go through a geometry shader on llvmpipe, for little gain
+    trail_actor->SetPosition(0, 0, kZTrails);
+    trail_actor->SetVisibility(false);
+  }
+
+  void setupArrows() {
+    arrow_points->SetDataTypeToFloat();
+    arrows->SetPoints(arrow_points);
+    arrow_vectors->SetName("velocity");
+    arrow_vectors->SetNumberOfComponents(3);
+    arrows->GetPointData()->SetVectors(arrow_vectors);
+    arrow_shape->SetGlyphTypeToArrow();
+    arrow_shape->FilledOff();
+    arrow_shape->SetCenter(0.5, 0, 0);  // arrows start at their node
+    arrow_mapper->SetInputData(arrows);
+    arrow_mapper->SetSourceConnection(arrow_shape->GetOutputPort());
+    arrow_mapper->SetOrientationArray("velocity");
+    arrow_mapper->SetOrientationModeToDirection();
+    arrow_mapper->SetScaleArray("velocity");
+    arrow_mapper->SetScaleModeToScaleByMagnitude();
+    arrow_mapper->ScalarVisibilityOff();
+    arrow_actor->SetMapper(arrow_mapper);
+    auto* p = arrow_actor->GetProperty();
+    p->SetColor(0.95, 0.95, 0.95);
+    p->SetAmbient(1.0);
+    p->SetDiffuse(0.0);
+    p->SetOpacity(0.85);
+    arrow_actor->SetPosition(0, 0, kZGlyphs);
+    arrow_actor->SetVisibility(false);
+  }
+
+  // Chooses rows x columns for the views so that the domain is drawn as large as possible.
+  void layout() {
+    const int n = static_cast<int>(views.size());
+    const double dw = std::max(nx, 1), dh = std::max(ny, 1);  // domain size with whole border cells
+    int best_rows = 1;
+    double best_scale = -1;
+    for (int rows = 1; rows <= n; ++rows) {
+      const int cols = (n + rows - 1) / rows;
+      const double aw = width / cols - 2.0 * kSideMargin, ah = height / rows - kTopMargin - kBottomMargin;
+      const double scale = std::min(aw / dw, ah / dh);
+      if (scale > best_scale + 1e-9) best_scale = scale, best_rows = rows;
+    }
+    const int rows = best_rows, cols = (n + rows - 1) / rows;
+    for (int k = 0; k < n; ++k) {
+      ViewState& v = *views[k];
+      const int r = k / cols, c = k % cols;
+      v.px = c * width / cols;
+      v.pw = (c + 1) * width / cols - v.px;
+      v.py = height - (r + 1) * height / rows;
+      v.ph = height - r * height / rows - v.py;
+      v.renderer->SetViewport(double(v.px) / width, double(v.py) / height, double(v.px + v.pw) / width,
+                              double(v.py + v.ph) / height);
+      const double aw = v.pw - 2.0 * kSideMargin, ah = v.ph - kTopMargin - kBottomMargin;
+      v.world_per_pixel = std::max(dw / std::max(aw, 1.0), dh / std::max(ah, 1.0));
+      v.focal_x = (nx - 1) / 2.0;
+      // Centre the domain in the space between the title row and the colour bar.
+      v.focal_y = (ny - 1) / 2.0 - v.world_per_pixel * (kBottomMargin - kTopMargin) / 2.0;
+      vtkCamera* cam = v.renderer->GetActiveCamera();
+      cam->SetFocalPoint(v.focal_x, v.focal_y, 0);
+      cam->SetPosition(v.focal_x, v.focal_y, kCameraZ);
+      cam->SetViewUp(0, 1, 0);
+      cam->SetParallelScale(v.world_per_pixel * v.ph / 2.0);
+      cam->SetClippingRange(1.0, 2.0 * kCameraZ);
+
+      v.bar->SetPosition(0.22, 1.0 / v.ph);
+      v.bar->SetPosition2(0.70, (kBottomMargin - 8.0) / v.ph);
+      v.unit->SetPosition(0.20, (kBottomMargin - 19.0) / v.ph);
+      v.title->SetPosition(double(kSideMargin) / v.pw, 1.0 - 6.0 / v.ph);
+    }
+    annotation->SetPosition(1.0 - double(kSideMargin) / width, 1.0 - 7.0 / height);
+  }
+
+  void updateView(ViewState& v, const Snapshot& s) {
+    const size_t n = static_cast<size_t>(s.nx) * static_cast<size_t>(s.ny);
+    auto present = [&](const std::string& f) {
+      if (f == "temperature") return s.temperature.size() == n && n > 0;
+      if (f == "vorticity") return s.vorticity.size() == n && n > 0;
+      if (f == "speed") return s.ux.size() == n && s.uy.size() == n && n > 0;
+      return false;
+    };
+    std::string shown = present(v.wanted) ? v.wanted : (present("speed") ? "speed" : "");
+    if (shown != v.shown) {
+      v.shown = shown;
+      v.has_range = false;
+      if (!shown.empty()) {
+        v.map = shown == "temperature" ? ColorMap::Inferno : shown == "speed" ? ColorMap::Viridis : ColorMap::CoolWarm;
+        fillLut(v.lut, v.map);
+      }
+    }
+    const bool physical = isPhysical(s);
+    std::string label, bar_title;
+    if (shown == "temperature") {
+      label = "Temperature";
+      bar_title = "T [" + (s.temperature_unit.empty() ? std::string(physical ? "case units" : "lattice")
+                                                      : s.temperature_unit) + "]";
+    } else if (shown == "vorticity") {
+      label = "Vorticity";
+      bar_title = physical ? "vorticity [1/s]" : "vorticity [1/step]";
+    } else if (shown == "speed") {
+      label = v.wanted == "speed" ? "Speed" : "Speed (no temperature field)";
+      bar_title = physical ? "|u| [m/s]" : "|u| [lattice]";
+    } else {
+      label = v.wanted + " (not in snapshot)";
+    }
+    v.title->SetInput(label.c_str());
+    v.field->SetVisibility(!shown.empty());
+    v.bar->SetVisibility(!shown.empty());
+    v.unit->SetVisibility(!shown.empty());
+    if (shown.empty()) return;
+    v.unit->SetInput(bar_title.c_str());
+
+    v.image->SetDimensions(s.nx, s.ny, 1);
+    v.image->SetSpacing(1, 1, 1);
+    v.image->SetOrigin(0, 0, 0);
+    v.values->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    float* out = v.values->GetPointer(0);
+    double lo, hi;
+    if (shown == "temperature") {
+      lo = INFINITY, hi = -INFINITY;
+      for (size_t i = 0; i < n; ++i) {
+        const double t = s.temperature[i];
+        out[i] = static_cast<float>(t);
+        if (std::isfinite(t)) lo = std::min(lo, t), hi = std::max(hi, t);
+      }
+    } else if (shown == "vorticity") {
+      const double c = 1.0 / s.dt;
+      for (size_t i = 0; i < n; ++i) out[i] = static_cast<float>(s.vorticity[i] * c);
+      hi = robustAbsMax(s.vorticity) * c;  // centred at zero: the diverging map's grey is "no rotation"
+      lo = -hi;
+    } else {
+      const double c = s.dx / s.dt;
+      lo = 0, hi = 0;
+      for (size_t i = 0; i < n; ++i) {
+        const double u = std::sqrt(s.ux[i] * s.ux[i] + s.uy[i] * s.uy[i]) * c;
+        out[i] = static_cast<float>(u);
+        if (std::isfinite(u)) hi = std::max(hi, u);
+      }
+    }
+    if (!(lo <= hi)) lo = 0, hi = 1;  // all NaN
+    if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
+      const double pad = std::max(1e-12, 0.5 * std::abs(hi));
+      lo = shown == "temperature" ? lo - pad : (shown == "vorticity" ? -pad : 0.0);
+      hi = hi + pad;
+    }
+    setRange(v, lo, hi);
+    v.values->Modified();
+    v.image->Modified();
+  }
+
+  // The bar grows at once to cover new extremes and shrinks slowly, so that a movie does
+  // not flicker while a transient passes; small changes do not touch the LUT (each change
+  // re-renders the bar's labels).
+  void setRange(ViewState& v, double lo, double hi) {
+    if (!v.has_range) {
+      v.lo = lo, v.hi = hi, v.has_range = true;
+    } else {
+      v.lo = lo < v.lo ? lo : v.lo + 0.1 * (lo - v.lo);
+      v.hi = hi > v.hi ? hi : v.hi + 0.1 * (hi - v.hi);
+    }
+    double cur[2];
+    v.lut->GetTableRange(cur);
+    const double span = std::max(v.hi - v.lo, 1e-300);
+    if (std::abs(cur[0] - v.lo) > 0.005 * span || std::abs(cur[1] - v.hi) > 0.005 * span)
+      v.lut->SetTableRange(v.lo, v.hi);
+  }
+
+  const ViewState* viewShowing(const std::string& field) const {
+    for (const auto& v : views)
+      if (v->shown == field && v->has_range) return v.get();
+    return nullptr;
+  }
+
+  void updateParticles(const Snapshot& s) {
+    const vtkIdType n = static_cast<vtkIdType>(s.particles.size());
+    particle_actor->SetVisibility(n > 0);
+    if (n == 0) return;
+    particle_points->SetNumberOfPoints(n);
+    particle_radius->SetNumberOfTuples(n);
+    particle_colors->SetNumberOfTuples(n);
+    // Colour scale: the temperature view's range when there is one, so a disc and the
+    // fluid around it compare directly; else the particles' own spread.
+    ColorMap map = ColorMap::Inferno;
+    double lo = 0, hi = 1;
+    const std::string& mode = options.particle_color;
+    if (mode == "temperature") {
+      if (const ViewState* t = viewShowing("temperature")) {
+        lo = t->lo, hi = t->hi;
+      } else {
+        lo = INFINITY, hi = -INFINITY;
+        for (const auto& p : s.particles) lo = std::min(lo, p.temperature), hi = std::max(hi, p.temperature);
+        if (!(hi - lo > 1e-12)) lo -= 0.5, hi += 0.5;
+      }
+    } else if (mode == "heat_rate") {
+      map = ColorMap::CoolWarm;
+      double a = 0;
+      for (const auto& p : s.particles) a = std::max(a, std::abs(p.heat_rate));
+      lo = -std::max(a, 1e-12), hi = -lo;
+    }
+    for (vtkIdType k = 0; k < n; ++k) {
+      const auto& p = s.particles[k];
+      particle_points->SetPoint(k, p.position.x(), p.position.y(), 0.0);
+      particle_radius->SetValue(k, static_cast<float>(p.radius));
+      std::array<int, 3> c;
+      if (mode == "fixed") {
+        c = p.fixed ? std::array<int, 3>{140, 146, 153} : std::array<int, 3>{230, 230, 235};
+      } else {
+        const double value = mode == "temperature" ? p.temperature : p.heat_rate;
+        c = colorAt8(map, (value - lo) / (hi - lo));
+      }
+      const unsigned char rgba[4] = {static_cast<unsigned char>(c[0]), static_cast<unsigned char>(c[1]),
+                                     static_cast<unsigned char>(c[2]), 255};
+      particle_colors->SetTypedTuple(k, rgba);
+    }
+    particle_points->Modified();
+    particle_radius->Modified();
+    particle_colors->Modified();
+    particles->Modified();
+  }
+
+  // Trails are decimated to at most kTrailPoints vertices each (always keeping the newest
+  // point): llvmpipe transforms and rasterises lines on the calling thread, so vertex
+  // count is what a frame pays for, and 48 segments already draw a smooth curve.
+  static constexpr size_t kTrailPoints = 48;
+
+  void updateTrails(const Snapshot& s) {
+    vtkIdType total = 0;
+    for (const auto& t : s.trajectories)
+      if (t.size() >= 2) total += static_cast<vtkIdType>(std::min(t.size(), kTrailPoints));
+    trail_actor->SetVisibility(total > 0);
+    if (total == 0) return;
+    trail_points->SetNumberOfPoints(total);
+    trail_colors->SetNumberOfTuples(total);
+    trail_lines->Reset();
+    vtkIdType id = 0;
+    for (const auto& t : s.trajectories) {
+      if (t.size() < 2) continue;
+      const size_t m = std::min(t.size(), kTrailPoints);
+      trail_lines->InsertNextCell(static_cast<vtkIdType>(m));
+      for (size_t k = 0; k < m; ++k, ++id) {
+        // Evenly spaced samples from oldest to newest.
+        const size_t src = m == t.size() ? k : (k * (t.size() - 1)) / (m - 1);
+        trail_points->SetPoint(id, t[src].x(), t[src].y(), 0.0);
+        trail_lines->InsertCellPoint(id);
+        // Older points fade out, so the direction of travel reads at a glance.
+        const double age = double(k) / double(m - 1);
+        const unsigned char rgba[4] = {235, 238, 242, static_cast<unsigned char>(20 + 200 * age)};
+        trail_colors->SetTypedTuple(id, rgba);
+      }
+    }
+    trail_points->Modified();
+    trail_colors->Modified();
+    trail_lines->Modified();
+    trails->Modified();
+  }
+
+  void updateArrows(const Snapshot& s) {
+    const size_t n = static_cast<size_t>(s.nx) * static_cast<size_t>(s.ny);
+    const bool on = options.glyphs && s.ux.size() == n && s.uy.size() == n && n > 0;
+    arrow_actor->SetVisibility(on);
+    if (!on) return;
+    // About 28 arrows along the longer side keep the field readable beneath them.
+    const int stride = std::max(1, std::max(s.nx, s.ny) / 28);
+    arrow_points->Reset();
+    arrow_vectors->Reset();
+    double umax = 0;
+    for (int j = stride / 2; j < s.ny; j += stride)
+      for (int i = stride / 2; i < s.nx; i += stride) {
+        const size_t k = static_cast<size_t>(j) * s.nx + i;
+        arrow_points->InsertNextPoint(i, j, 0.0);
+        arrow_vectors->InsertNextTuple3(s.ux[k], s.uy[k], 0.0);
+        umax = std::max(umax, std::hypot(s.ux[k], s.uy[k]));
+      }
+    // The fastest arrow is one grid stride long.
+    arrow_mapper->SetScaleFactor(umax > 0 ? 0.9 * stride / umax : 0.0);
+    arrow_points->Modified();
+    arrow_vectors->Modified();
+    arrows->Modified();
+  }
+
+  void update(const Snapshot& s) {
+    const auto start = std::chrono::steady_clock::now();
+    const int* size = window->GetSize();
+    if (s.nx != nx || s.ny != ny || size[0] != width || size[1] != height) {
+      nx = s.nx, ny = s.ny, width = size[0], height = size[1];
+      layout();
+    }
+    for (auto& v : views) updateView(*v, s);
+    updateParticles(s);
+    updateTrails(s);
+    updateArrows(s);
+    char text[256];
+    const std::string name = s.case_name.empty() ? std::string() : s.case_name + "   ";
+    if (isPhysical(s))
+      std::snprintf(text, sizeof text, "%st = %.4g s   step %ld", name.c_str(), s.time, s.step);
+    else
+      std::snprintf(text, sizeof text, "%sstep %ld", name.c_str(), s.step);
+    annotation->SetInput(text);
+    update_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }
+};
+
+ScenePipeline::ScenePipeline(vtkRenderWindow* window, SceneOptions options)
+    : impl_(std::make_unique<Impl>(window, std::move(options))) {}
+
+ScenePipeline::~ScenePipeline() {
+  for (auto& v : impl_->views) impl_->window->RemoveRenderer(v->renderer);
+  impl_->window->RemoveRenderer(impl_->overlay);
+}
+
+void ScenePipeline::update(const Snapshot& snapshot) { impl_->update(snapshot); }
+int ScenePipeline::viewCount() const { return static_cast<int>(impl_->views.size()); }
+const std::string& ScenePipeline::viewField(int k) const { return impl_->views.at(k)->shown; }
+std::array<double, 2> ScenePipeline::viewRange(int k) const {
+  return {impl_->views.at(k)->lo, impl_->views.at(k)->hi};
+}
+double ScenePipeline::lastUpdateMs() const { return impl_->update_ms; }
+
+std::array<double, 2> ScenePipeline::latticeToPixel(int k, double x, double y) const {
+  const ViewState& v = *impl_->views.at(k);
+  const double col = v.px + v.pw / 2.0 + (x - v.focal_x) / v.world_per_pixel;
+  const double up = v.py + v.ph / 2.0 + (y - v.focal_y) / v.world_per_pixel;
+  return {col, impl_->height - up};
+}
+
+}  // namespace thermosed

@@ -1,0 +1,64 @@
+#pragma once
+// The VTK scene that turns a Snapshot into a picture: one view per requested field
+// (temperature, vorticity, speed) side by side, each with its colour bar; particles as
+// discs of their true radius, trajectories as polylines, optional velocity arrows, and
+// a time/step annotation. Used by the headless RenderService and (later) the GUI.
+//
+// Geometry is in lattice units (node (i, j) at (i, j)); the colour bars show physical
+// values (velocity * dx/dt, vorticity / dt, temperature as given). Everything here
+// must run on the thread that owns the OpenGL context.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/case_spec.hpp"
+#include "sim/snapshot.hpp"
+
+class vtkRenderWindow;
+
+namespace thermosed {
+
+struct SceneOptions {
+  std::vector<std::string> views{"temperature"};  // "temperature" | "vorticity" | "speed"
+  std::string particle_color = "temperature";     // "temperature" | "heat_rate" | "fixed"
+  bool glyphs = false;                            // velocity arrows on a coarse grid
+  bool interpolate = true;                        // smooth field textures (off: one flat square per node)
+
+  // Throws std::invalid_argument for unknown view or colour names.
+  static SceneOptions fromRenderSpec(const RenderSpec& spec);
+  void validate() const;
+};
+
+class ScenePipeline {
+ public:
+  // Adds its renderers to `window` (whose size must already be set).
+  ScenePipeline(vtkRenderWindow* window, SceneOptions options);
+  ~ScenePipeline();
+  ScenePipeline(const ScenePipeline&) = delete;
+  ScenePipeline& operator=(const ScenePipeline&) = delete;
+
+  // Brings every VTK object up to date with `snapshot`; the next window Render() draws it.
+  void update(const Snapshot& snapshot);
+
+  int viewCount() const;
+  // The field view `k` showed at the last update: its name, or the fallback used when
+  // the snapshot lacked it ("speed" for a temperature view of an isothermal case; "" none).
+  const std::string& viewField(int k) const;
+  // Colour-bar range of view k at the last update, in the bar's (physical) units.
+  std::array<double, 2> viewRange(int k) const;
+  // Where lattice point (x, y) is drawn in view k: pixel column from the left and
+  // row from the top of the frame (pixel centres at .5).
+  std::array<double, 2> latticeToPixel(int k, double x, double y) const;
+  // CPU time of the last update() in milliseconds (building arrays, mapping colours).
+  double lastUpdateMs() const;
+
+  // What the scene needs from the simulation for these options.
+  static SnapshotRequest request(const SceneOptions& options, int trajectory_length);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace thermosed

@@ -1,0 +1,345 @@
+// Headless rendering through OSMesa: known scenes drawn and checked pixel by pixel, the
+// render service end to end (PNG files, movie), and the PNG encoder. No DISPLAY needed.
+#ifdef THERMOSED_WITH_RENDER
+#include <gtest/gtest.h>
+#include <unistd.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPointData.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "render/colormap.hpp"
+#include "render/frame_writer.hpp"
+#include "render/gl_forward.hpp"
+#include "render/offscreen_context.hpp"
+#include "render/render_service.hpp"
+#include "render/scene_pipeline.hpp"
+
+namespace fs = std::filesystem;
+using namespace thermosed;
+
+namespace {
+
+using Rgb = std::array<int, 3>;
+
+Rgb pixel(const OffscreenContext& ctx, double col, double row) {
+  const int x = static_cast<int>(std::floor(col)), y = static_cast<int>(std::floor(row));
+  EXPECT_GE(x, 0);
+  EXPECT_LT(x, ctx.width());
+  EXPECT_GE(y, 0);
+  EXPECT_LT(y, ctx.height());
+  const std::uint8_t* p = ctx.rgba() + 4 * (static_cast<size_t>(y) * ctx.width() + x);
+  return {p[0], p[1], p[2]};
+}
+
+::testing::AssertionResult near(const Rgb& got, const Rgb& want, int tolerance = 3) {
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(got[c] - want[c]) > tolerance)
+      return ::testing::AssertionFailure() << "got (" << got[0] << "," << got[1] << "," << got[2] << "), want ("
+                                           << want[0] << "," << want[1] << "," << want[2] << ")";
+  return ::testing::AssertionSuccess();
+}
+
+// 64 x 48 nodes: cold (T = 0) left half, hot (T = 1) right half; three particles.
+Snapshot halfAndHalf() {
+  Snapshot s;
+  s.case_name = "known";
+  s.step = 42;
+  s.nx = 64;
+  s.ny = 48;
+  s.thermal = true;
+  s.temperature.resize(64 * 48);
+  for (int j = 0; j < 48; ++j)
+    for (int i = 0; i < 64; ++i) s.temperature[j * 64 + i] = i < 32 ? 0.0 : 1.0;
+  const std::array<Eigen::Vector2d, 3> at = {Eigen::Vector2d{12, 36}, Eigen::Vector2d{48, 12},
+                                             Eigen::Vector2d{20, 10}};
+  for (int p = 0; p < 3; ++p) {
+    ParticleSnapshot q;
+    q.id = p;
+    q.position = at[p];
+    q.radius = 4.0;
+    q.fixed = (p == 2);
+    s.particles.push_back(q);
+  }
+  return s;
+}
+
+fs::path freshFolder(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("thermosed_render_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST(OffscreenContext, ForwardingIsLinkedAndViewportsRender) {
+  ASSERT_TRUE(gl::forwardingActive());
+  EXPECT_EQ(gl::forwardedFunctionCount(), 43);  // 40 GL 1.x functions of VTK, 3 GLX ones of GLEW
+  OffscreenContext ctx(64, 48);
+  vtkNew<vtkRenderer> left;
+  left->SetBackground(1.0, 0.0, 0.0);
+  left->SetViewport(0.0, 0.0, 0.5, 1.0);
+  ctx.window()->AddRenderer(left);
+  vtkNew<vtkRenderer> right;
+  right->SetBackground(0.0, 0.0, 1.0);
+  right->SetViewport(0.5, 0.0, 1.0, 1.0);
+  ctx.window()->AddRenderer(right);
+  ctx.render();
+  EXPECT_TRUE(near(pixel(ctx, 5, 5), {255, 0, 0}, 0)) << ctx.glDescription();
+  EXPECT_TRUE(near(pixel(ctx, 60, 40), {0, 0, 255}, 0));
+}
+
+TEST(ScenePipeline, FieldColoursAndParticlesLandWhereExpected) {
+  OffscreenContext ctx(320, 240);
+  SceneOptions o;
+  o.views = {"temperature"};
+  o.particle_color = "fixed";
+  o.interpolate = false;
+  ScenePipeline scene(ctx.window(), o);
+  scene.update(halfAndHalf());
+  ctx.render();
+  ASSERT_EQ(scene.viewField(0), "temperature");
+  EXPECT_DOUBLE_EQ(scene.viewRange(0)[0], 0.0);
+  EXPECT_DOUBLE_EQ(scene.viewRange(0)[1], 1.0);
+
+  const Rgb cold = colorAt8(ColorMap::Inferno, 0.0), hot = colorAt8(ColorMap::Inferno, 1.0);
+  for (auto [x, y] : {std::pair{4.0, 4.0}, std::pair{28.0, 24.0}, std::pair{6.0, 44.0}}) {
+    const auto p = scene.latticeToPixel(0, x, y);
+    EXPECT_TRUE(near(pixel(ctx, p[0], p[1]), cold)) << "cold side at node " << x << "," << y;
+  }
+  for (auto [x, y] : {std::pair{36.0, 40.0}, std::pair{60.0, 30.0}, std::pair{56.0, 4.0}}) {
+    const auto p = scene.latticeToPixel(0, x, y);
+    EXPECT_TRUE(near(pixel(ctx, p[0], p[1]), hot)) << "hot side at node " << x << "," << y;
+  }
+  // Particle centres carry the particle colour; 1.5 radii away the field shows again.
+  const Rgb free_color{230, 230, 235}, held_color{140, 146, 153};
+  const Snapshot s = halfAndHalf();
+  for (const auto& q : s.particles) {
+    const auto c = scene.latticeToPixel(0, q.position.x(), q.position.y());
+    EXPECT_TRUE(near(pixel(ctx, c[0], c[1]), q.fixed ? held_color : free_color)) << "particle " << q.id;
+    const auto half = scene.latticeToPixel(0, q.position.x() + 0.5 * q.radius, q.position.y());
+    EXPECT_TRUE(near(pixel(ctx, half[0], half[1]), q.fixed ? held_color : free_color)) << "inside particle " << q.id;
+    const auto out = scene.latticeToPixel(0, q.position.x() + 1.5 * q.radius, q.position.y());
+    EXPECT_TRUE(near(pixel(ctx, out[0], out[1]), q.position.x() < 32 ? cold : hot)) << "beside particle " << q.id;
+  }
+  // The disc has its true radius: 4 nodes, measured along a row through the centre.
+  const auto c = scene.latticeToPixel(0, 48, 12);
+  int run = 0;
+  for (int x = 0; x < ctx.width(); ++x) {
+    const auto px = pixel(ctx, x + 0.5, c[1]);
+    if (near(px, free_color, 12)) ++run;
+  }
+  const double pixels_per_node = scene.latticeToPixel(0, 1, 0)[0] - scene.latticeToPixel(0, 0, 0)[0];
+  // The dark rim (about 2 px) is not counted; the coloured core spans the rest of the diameter.
+  EXPECT_NEAR(run, 8 * pixels_per_node - 4, 3.0);
+}
+
+TEST(ScenePipeline, TwoViewsSideBySideWithDivergingVorticity) {
+  OffscreenContext ctx(480, 200);
+  SceneOptions o;
+  o.views = {"temperature", "vorticity"};
+  o.particle_color = "fixed";
+  o.interpolate = false;
+  ScenePipeline scene(ctx.window(), o);
+  Snapshot s = halfAndHalf();
+  s.particles.clear();
+  s.vorticity.resize(s.temperature.size());
+  for (int j = 0; j < 48; ++j)
+    for (int i = 0; i < 64; ++i) s.vorticity[j * 64 + i] = j < 16 ? -2.0 : (j < 32 ? 0.0 : 2.0);
+  scene.update(s);
+  ctx.render();
+  ASSERT_EQ(scene.viewCount(), 2);
+  EXPECT_EQ(scene.viewField(1), "vorticity");
+  EXPECT_DOUBLE_EQ(scene.viewRange(1)[0], -2.0);  // centred at zero
+  EXPECT_DOUBLE_EQ(scene.viewRange(1)[1], 2.0);
+  const auto a = scene.latticeToPixel(0, 32, 24), b = scene.latticeToPixel(1, 32, 24);
+  EXPECT_LT(a[0], ctx.width() / 2.0);
+  EXPECT_GT(b[0], ctx.width() / 2.0);
+  EXPECT_NEAR(a[1], b[1], 1e-9);
+  auto at = [&](int view, double x, double y) {
+    const auto p = scene.latticeToPixel(view, x, y);
+    return pixel(ctx, p[0], p[1]);
+  };
+  EXPECT_TRUE(near(at(1, 32, 40), colorAt8(ColorMap::CoolWarm, 1.0)));
+  EXPECT_TRUE(near(at(1, 32, 24), colorAt8(ColorMap::CoolWarm, 0.5), 4));  // zero is the neutral grey
+  EXPECT_TRUE(near(at(1, 32, 6), colorAt8(ColorMap::CoolWarm, 0.0)));
+  EXPECT_TRUE(near(at(0, 8, 24), colorAt8(ColorMap::Inferno, 0.0)));
+}
+
+TEST(ScenePipeline, TemperatureViewOfIsothermalCaseShowsSpeed) {
+  OffscreenContext ctx(160, 120);
+  SceneOptions o;
+  ScenePipeline scene(ctx.window(), o);
+  Snapshot s;
+  s.nx = 16;
+  s.ny = 8;
+  s.ux.assign(128, 0.05);
+  s.uy.assign(128, 0.0);
+  scene.update(s);
+  ctx.render();
+  EXPECT_EQ(scene.viewField(0), "speed");
+  s.ux.clear();
+  s.uy.clear();
+  scene.update(s);
+  ctx.render();
+  EXPECT_EQ(scene.viewField(0), "");
+}
+
+TEST(ScenePipeline, RequestAsksOnlyForWhatIsShown) {
+  SceneOptions o;
+  o.views = {"vorticity"};
+  o.particle_color = "fixed";
+  SnapshotRequest r = ScenePipeline::request(o, 100);
+  EXPECT_TRUE(r.vorticity);
+  EXPECT_FALSE(r.temperature);
+  EXPECT_FALSE(r.density);
+  EXPECT_EQ(r.trajectory_length, 100);
+  o.views = {"temperature"};
+  r = ScenePipeline::request(o, 0);
+  EXPECT_TRUE(r.temperature);
+  EXPECT_FALSE(r.vorticity);
+  o.views = {"pressure"};
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+}
+
+TEST(FrameWriter, PngRoundTripThroughVtkReader) {
+  const int w = 37, h = 21;  // odd sizes: no row padding surprises
+  std::vector<std::uint8_t> rgb(w * h * 3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      auto* p = &rgb[3 * (y * w + x)];
+      p[0] = static_cast<std::uint8_t>(7 * x);
+      p[1] = static_cast<std::uint8_t>(11 * y);
+      p[2] = static_cast<std::uint8_t>(x * y);
+    }
+  const auto dir = freshFolder("png");
+  fs::create_directories(dir);
+  const auto path = dir / "f.png";
+  std::ofstream(path, std::ios::binary) << encodePng(rgb.data(), w, h);
+  vtkNew<vtkPNGReader> reader;
+  ASSERT_TRUE(reader->CanReadFile(path.c_str()));
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* img = reader->GetOutput();
+  int dims[3];
+  img->GetDimensions(dims);
+  ASSERT_EQ(dims[0], w);
+  ASSERT_EQ(dims[1], h);
+  auto* data = vtkUnsignedCharArray::SafeDownCast(img->GetPointData()->GetScalars());
+  ASSERT_NE(data, nullptr);
+  ASSERT_EQ(data->GetNumberOfComponents(), 3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c)  // VTK images start at the bottom row
+        ASSERT_EQ(data->GetValue(3 * ((h - 1 - y) * w + x) + c), rgb[3 * (y * w + x) + c]) << x << "," << y;
+  fs::remove_all(dir);
+}
+
+TEST(FrameWriter, MovieWithoutFfmpegIsAClearError) {
+  const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", "/nonexistent", 1);
+  FrameWriter::Options o;
+  o.movie_path = (freshFolder("nomovie") / "m.mp4").string();
+  try {
+    FrameWriter writer(o);
+    ADD_FAILURE() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("ffmpeg is not on PATH"), std::string::npos) << e.what();
+  }
+  ::setenv("PATH", saved.c_str(), 1);
+}
+
+TEST(RenderService, EveryFrameModeWritesEveryPng) {
+  const auto dir = freshFolder("frames");
+  RenderSpec spec;
+  spec.particle_color = "fixed";
+  {
+    RenderService service(spec, dir.string(), "", 320, 240, true);
+    EXPECT_TRUE(service.request().temperature);
+    for (int k = 0; k < 4; ++k) {
+      auto s = std::make_shared<Snapshot>(halfAndHalf());
+      s->step = k;
+      service.publish(s);
+    }
+    service.finish();
+    const RenderStats st = service.stats();
+    EXPECT_EQ(st.published, 4);
+    EXPECT_EQ(st.rendered, 4);
+    EXPECT_EQ(st.dropped, 0);
+    EXPECT_EQ(st.written, 4);
+    EXPECT_TRUE(st.error.empty()) << st.error;
+    EXPECT_GT(st.mean_ms_per_frame, 0.0);
+  }
+  for (int k = 0; k < 4; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", k);
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  }
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+
+  // The last frame as written: cold left, hot right, at mid height of the field (which
+  // spans columns 61-258 and rows 30-178 from the top in a 320x240 frame).
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName((dir / "frame_000003.png").c_str());
+  reader->Update();
+  auto* data = vtkUnsignedCharArray::SafeDownCast(reader->GetOutput()->GetPointData()->GetScalars());
+  ASSERT_NE(data, nullptr);
+  const int row = 240 - 1 - 104, w = 320;  // VTK counts rows from the bottom
+  auto at = [&](int x) {
+    const vtkIdType k = 3 * (static_cast<vtkIdType>(row) * w + x);
+    return Rgb{data->GetValue(k), data->GetValue(k + 1), data->GetValue(k + 2)};
+  };
+  const Rgb left = at(80), right = at(240);
+  EXPECT_TRUE(near(left, colorAt8(ColorMap::Inferno, 0.0), 6));
+  EXPECT_TRUE(near(right, colorAt8(ColorMap::Inferno, 1.0), 6));
+  fs::remove_all(dir);
+}
+
+TEST(RenderService, LiveModeDropsInsteadOfWaiting) {
+  RenderSpec spec;
+  RenderService service(spec, "", "", 320, 240, false);
+  EXPECT_FALSE(service.everyFrame());
+  auto s = std::make_shared<const Snapshot>(halfAndHalf());
+  for (int k = 0; k < 200; ++k) service.publish(s);  // far faster than any renderer
+  service.finish();
+  const RenderStats st = service.stats();
+  EXPECT_EQ(st.published, 200);
+  EXPECT_GE(st.rendered, 1);
+  EXPECT_GT(st.dropped, 0);
+  EXPECT_EQ(st.rendered + st.dropped, 200);  // the newest one is always drawn at finish
+}
+
+TEST(RenderService, MovieThroughFfmpeg) {
+  if (!findOnPath("ffmpeg")) GTEST_SKIP() << "ffmpeg not on PATH";
+  const auto dir = freshFolder("movie");
+  const auto movie = dir / "run.mp4";
+  RenderSpec spec;
+  {
+    RenderService service(spec, "", movie.string(), 161, 121, false);  // odd size: padded for yuv420p
+    EXPECT_TRUE(service.everyFrame());  // a movie forces every-frame mode
+    for (int k = 0; k < 6; ++k) {
+      auto s = std::make_shared<Snapshot>(halfAndHalf());
+      s->step = k;
+      service.publish(s);
+    }
+    service.finish();
+    EXPECT_EQ(service.stats().written, 6);
+    EXPECT_TRUE(service.stats().error.empty()) << service.stats().error;
+  }
+  ASSERT_TRUE(fs::exists(movie));
+  EXPECT_GT(fs::file_size(movie), 500u);
+  fs::remove_all(dir);
+}
+#endif
