@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include "app/progress.hpp"
 #include "io/atomic_file.hpp"
@@ -16,6 +17,9 @@
 #include "sim/module_factory.hpp"
 #include "sim/run_case.hpp"
 #include "sim/simulation.hpp"
+#ifdef THERMOSED_WITH_RENDER
+#include "render/render_service.hpp"
+#endif
 
 namespace thermosed {
 
@@ -36,6 +40,22 @@ int runSimulation(const CaseSpec& spec, const LatticeSetup& setup, const RunOpti
   namespace fs = std::filesystem;
   const long total_steps = options.steps.value_or(setup.steps);
   const fs::path out_dir = options.out_dir.empty() ? fs::path("out") / spec.name : fs::path(options.out_dir);
+
+  // The renderer is set up first: a movie without ffmpeg, or no OpenGL context, fails
+  // before anything is written.
+  const bool pictures = !options.frames_dir.empty() || !options.movie_path.empty();
+  const int frame_every = std::max(1, options.frame_every.value_or(spec.render.every));
+#ifdef THERMOSED_WITH_RENDER
+  std::unique_ptr<RenderService> render;
+  if (pictures) {
+    render = std::make_unique<RenderService>(spec.render, options.frames_dir, options.movie_path,
+                                             options.width.value_or(0), options.height.value_or(0),
+                                             options.every_frame);
+  }
+  const SnapshotRequest render_request = render ? render->request() : SnapshotRequest{};
+#else
+  if (pictures) throw std::runtime_error("this build has no renderer (configured with THERMOSED_WITH_RENDER=OFF)");
+#endif
   fs::create_directories(out_dir);
 
   Simulation sim(spec, setup, buildModules(spec, setup));
@@ -72,7 +92,26 @@ int runSimulation(const CaseSpec& spec, const LatticeSetup& setup, const RunOpti
     fields.write(*sim.snapshot(field_request));
     last_field_step = sim.stepsDone();
   };
-  if (out_every > 0) writeFields();
+  // One snapshot serves the writer and the renderer when both are due at the same step.
+  auto publishFrame = [&](bool fields_due) {
+#ifdef THERMOSED_WITH_RENDER
+    if (!render) return false;
+    SnapshotRequest request = render_request;
+    if (fields_due) request.merge(field_request);
+    std::shared_ptr<const Snapshot> snap = sim.snapshot(request);
+    if (fields_due) {
+      fields.write(*snap);
+      last_field_step = sim.stepsDone();
+    }
+    render->publish(std::move(snap));
+    return true;
+#else
+    (void)fields_due;
+    return false;
+#endif
+  };
+  const bool first_fields = out_every > 0;
+  if (!publishFrame(first_fields) && first_fields) writeFields();
 
   Progress progress(total_steps, nodes, options.quiet);
   const auto t0 = std::chrono::steady_clock::now();
@@ -88,10 +127,10 @@ int runSimulation(const CaseSpec& spec, const LatticeSetup& setup, const RunOpti
       last_good_diagnostics = sim.diagnostics();
       log.add(n, sim.time(), last_good_diagnostics);
     }
-    if (output_now) {
-      writeFields();
-      log.flush();
-    }
+    const bool frame_now = pictures && n % frame_every == 0;
+    if (frame_now) publishFrame(output_now);
+    else if (output_now) writeFields();
+    if (output_now) log.flush();
     if (spec.run.steady_tolerance > 0.0 && n % check_every == 0) {
       if (sim.relativeChangeSinceLastCall() < spec.run.steady_tolerance) {
         status = "steady";
@@ -106,6 +145,13 @@ int runSimulation(const CaseSpec& spec, const LatticeSetup& setup, const RunOpti
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   progress.finish();
+#ifdef THERMOSED_WITH_RENDER
+  if (render) {
+    // The last healthy state is drawn too, so the movie ends where the run did.
+    if (status != "diverged" && sim.stepsDone() % frame_every != 0) publishFrame(false);
+    render->finish();
+  }
+#endif
   std::signal(SIGINT, previous_handler);
   std::signal(SIGTERM, SIG_DFL);
 
@@ -134,6 +180,22 @@ int runSimulation(const CaseSpec& spec, const LatticeSetup& setup, const RunOpti
   run["mach"] = setup.mach;
   run["dx"] = setup.dx;
   run["dt"] = setup.dt;
+#ifdef THERMOSED_WITH_RENDER
+  if (render) {
+    const RenderStats rs = render->stats();
+    Json r = Json::object();
+    r["frames_rendered"] = rs.rendered;
+    r["frames_dropped"] = rs.dropped;
+    r["frames_written"] = rs.written;
+    r["mean_ms_per_frame"] = rs.mean_ms_per_frame;
+    r["gl"] = rs.gl;
+    if (!rs.error.empty()) r["error"] = rs.error;
+    run["render"] = r;
+    std::fprintf(stderr, "frames: %ld rendered, %ld dropped, %ld written, %.1f ms per frame (%s)\n", rs.rendered,
+                 rs.dropped, rs.written, rs.mean_ms_per_frame, rs.gl.c_str());
+    if (!rs.error.empty()) std::fprintf(stderr, "thermosed: render error: %s\n", rs.error.c_str());
+  }
+#endif
   summary["run"] = run;
   summary["diagnostics"] = diagnosticsJson(last_good_diagnostics);
   writeFileAtomically(out_dir / "summary.json", summary.dump() + "\n");
