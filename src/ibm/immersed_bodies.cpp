@@ -84,6 +84,14 @@ void ImmersedBodies::buildGeometry() {
     op_.build(points_, marker_count_, bodies_.front().spec.kernel, grid_);
   }
   const std::size_t nb = op_.bandSize(), np = points_.size();
+  band_rows_[0] = grid_.ny;
+  band_rows_[1] = 0;
+  for (std::size_t n : op_.nodes()) {
+    const int y = static_cast<int>(n / (grid_.nx + 2)) - 1;
+    band_rows_[0] = std::min(band_rows_[0], y);
+    band_rows_[1] = std::max(band_rows_[1], y + 1);
+  }
+  if (nb == 0) band_rows_[0] = band_rows_[1] = 0;
   moments_.resize(nb);
   for (auto* v : {&rho_b_, &ux_b_, &uy_b_, &T_b_, &fx_b_, &fy_b_, &G_b_, &work_b_}) v->assign(nb, 0.0);
   for (auto* v : {&p_rho_, &p_a_, &p_b_, &p_T_, &surface_T_}) v->assign(np, 0.0);
@@ -130,6 +138,8 @@ void ImmersedBodies::beforeCollision(Lattice& lattice) {
     uy_b_[s] = moments_[s].uy;
     T_b_[s] = moments_[s].T;
   }
+  // Our fields are zero outside the band rows: the kernel need not read them there.
+  lattice.setFieldRows(band_rows_[0], band_rows_[1]);
   spread_heat_ = thermal_lattice_ && any_thermal_body_ && lattice.heatSource() != nullptr;
   if (spread_heat_) thermalForcing(lattice);
   velocityForcing(lattice);

@@ -12,7 +12,10 @@
 // Per step: the fields this module spread last step are zeroed at its band nodes in
 // afterStep, so beforeCollision gathers the predictor u*, T* (physics.md Sec. 2.9 step 1),
 // computes marker forces and heat sources from them and adds their spread to the lattice's
-// force and heat-source fields, which the collision then applies.
+// force and heat-source fields, which the collision then applies. It also sets the lattice's
+// field-row window (Lattice::setFieldRows) to the rows of its band, so the rest of the
+// domain runs the kernel without the fields: another module spreading into the same fields
+// would have to widen that window.
 #include <Eigen/Core>
 #include <map>
 #include <string>
@@ -104,6 +107,7 @@ class ImmersedBodies final : public SimulationModule {
 
   std::vector<Body> bodies_;
   GridInfo grid_;
+  int band_rows_[2] = {0, 0};  // interior rows [first, last + 1) of the band
   bool thermal_lattice_ = false, any_thermal_body_ = false;
   int max_forcing_iterations_ = 1, max_thermal_iterations_ = 1;
   double alpha_ = 0.0;  // thermal diffusivity of the last step [dx^2/dt]

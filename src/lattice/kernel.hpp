@@ -19,6 +19,7 @@ struct Params {
   double body_x, body_y;        // uniform force density
   double buoyancy_x, buoyancy_y;  // F_buoy = buoyancy * (T - T0)
   double T0;
+  int y_begin = 0, y_end = 0;  // interior rows [y_begin, y_end) to update; y_end = 0: all rows
 };
 
 template <class Real, bool Odd, bool Thermal, bool ExtForce, bool HeatSource>
@@ -52,7 +53,7 @@ void collideStream(Real* __restrict f, Real* __restrict g, const double* __restr
   // Small lattices stay on one thread: fork/join would cost more than the work.
   const bool threaded = static_cast<long>(p.nx) * p.ny >= 32768;
 #pragma omp parallel for schedule(static) if (threaded)
-  for (int y = 1; y <= p.ny; ++y) {
+  for (int y = 1 + p.y_begin; y <= (p.y_end > 0 ? p.y_end : p.ny); ++y) {
     const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y) * S;
     const R* fin[9];
     R* fout[9];

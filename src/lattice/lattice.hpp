@@ -7,6 +7,7 @@
 // domain boundaries and is where a halo exchange would go in a decomposed run.
 // Streaming is in place (AA pattern): even steps read and write a node's own slots,
 // odd steps read and write its neighbours'.
+#include <algorithm>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -51,6 +52,14 @@ class Lattice {
   const double* forceY() const { return force_y_.empty() ? nullptr : force_y_.data(); }
   const double* heatSource() const { return heat_source_.empty() ? nullptr : heat_source_.data(); }
 
+  // Interior rows [y_begin, y_end) outside which the force and heat-source fields are known
+  // to be zero, so the kernel skips reading them there (immersed bodies fill a narrow band).
+  // Default: every row. Cleared with setFieldRows(0, ny()).
+  void setFieldRows(int y_begin, int y_end) {
+    field_rows_[0] = std::max(0, y_begin);
+    field_rows_[1] = std::min(ny(), y_end);
+  }
+
   // Live parameter changes (GUI, sweeps); validated by the caller.
   void setFlowRelaxation(double tau_f) { config_.tau_f = tau_f; }
   void setThermalRelaxation(double tau_g) { config_.tau_g = tau_g; }
@@ -67,6 +76,7 @@ class Lattice {
   LatticeConfig config_;
   long steps_ = 0;
   std::vector<double> force_x_, force_y_, heat_source_;
+  int field_rows_[2] = {0, 1 << 30};  // see setFieldRows
 };
 
 }  // namespace thermosed

@@ -1,5 +1,6 @@
 #include "lattice/lattice_impl.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -128,8 +129,28 @@ template <class Real>
 void LatticeImpl<Real>::stepOnce() {
   const kernel::Params p = kernelParams();
   Real* g = config_.thermal ? g_.data() : nullptr;
-  if (steps_ % 2 == 0) dispatch<Real, false>(f_.data(), g, forceX(), forceY(), heatSource(), p);
-  else dispatch<Real, true>(f_.data(), g, forceX(), forceY(), heatSource(), p);
+  // Rows outside the field window run the kernel without the space-varying fields
+  // (AA streaming is node-local, so the rows may be swept in any order).
+  const int r0 = std::min(field_rows_[0], ny()), r1 = std::max(r0, std::min(field_rows_[1], ny()));
+  const bool fields = forceX() || heatSource();
+  auto sweep = [&](int y0, int y1, bool with_fields) {
+    if (y1 <= y0) return;
+    kernel::Params q = p;
+    q.y_begin = y0;
+    q.y_end = y1;
+    double* fx = with_fields ? forceX() : nullptr;
+    double* fy = with_fields ? forceY() : nullptr;
+    double* hs = with_fields ? heatSource() : nullptr;
+    if (steps_ % 2 == 0) dispatch<Real, false>(f_.data(), g, fx, fy, hs, q);
+    else dispatch<Real, true>(f_.data(), g, fx, fy, hs, q);
+  };
+  if (!fields || (r0 == 0 && r1 == ny())) {
+    sweep(0, ny(), fields);
+  } else {
+    sweep(0, r0, false);
+    sweep(r0, r1, true);
+    sweep(r1, ny(), false);
+  }
   ++steps_;
   applyBoundaries(f_, links_.flow);
   if (config_.thermal) applyBoundaries(g_, links_.thermal);
@@ -219,7 +240,7 @@ void LatticeImpl<Real>::computeMoments(MacroFields& out, bool with_vorticity) co
   out.uy.resize(count);
   if (config_.thermal) out.temperature.resize(count);
   else out.temperature.clear();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count >= 32768)
   for (int y = 0; y < ny(); ++y) {
     for (int x = 0; x < nx(); ++x) {
       const NodeMoments m = momentsAtPadded(nodeIndex(x, y));
