@@ -11,6 +11,7 @@
 #include "app/commands.hpp"
 #include "io/json.hpp"
 #include "lattice/lattice.hpp"
+#include "perf/bench_lbm.hpp"
 #include "perf/stream_triad.hpp"
 
 namespace thermosed {
@@ -51,11 +52,7 @@ std::pair<double, double> measure(Lattice& lat, int threads, double seconds) {
 
 }  // namespace
 
-int benchCommand(const BenchOptions& options) {
-  if (options.what != "lbm") {
-    std::cerr << "bench: unknown benchmark '" << options.what << "' (known: lbm)\n";
-    return 2;
-  }
+int benchLbm(const BenchOptions& options) {
   // Default lattice: its populations take at least twice the last-level cache (this
   // machine's L3 holds 480 MB), so the kernels are measured against DRAM, as the probe is.
   auto defaultSide = [&](bool thermal, Precision prec) {
