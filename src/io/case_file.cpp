@@ -339,6 +339,10 @@ bool TableReader::read(const std::string& key, std::vector<std::string>& out) {
 }
 
 bool TableReader::readChoice(const std::string& key, std::string& out, const std::vector<std::string>& allowed) {
+  if (has(key) && !state_->table->get(key)->is_string()) {
+    lookup(*state_, key, keyPath(key));
+    fail(key, "must be " + choiceList(allowed));
+  }
   std::string s;
   if (!read(key, s)) return false;
   if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) fail(key, "must be " + choiceList(allowed));
@@ -402,7 +406,7 @@ TableReader TableReader::table(const std::string& key) {
   if (n) {
     child->table = n->as_table();
     if (!child->table) fail(key, "must be a table [" + path + "]");
-    child->line = state_->ctx->fromSet(path) && lineOf(n) == 0 ? 0 : lineOf(n);
+    child->line = lineOf(n);
   }
   TableReader r(child);
   state_->children.push_back(r);
