@@ -130,10 +130,12 @@ TEST(CaseFileErrors, UnknownKeyNamesKeyAndLine) {
 }
 
 TEST(CaseFileErrors, WrongTypeNamesKeyAndLine) {
+  // A quoted number is a TOML string, not an integer: strict typing, no silent conversion.
   expectRejected(replaceLine(kValidCase, 4, "nx = \"16\""), {}, "domain.nx = \"16\": must be an integer", at(4));
 }
 
 TEST(CaseFileErrors, MissingFile) {
+  // An unreadable case is a case error too (exit 2), and names the path it tried.
   TempDir dir;
   const Result r = runThermosed(dir, dir.path() / "no-such-case.toml");
   EXPECT_EQ(r.status, 2);
@@ -158,10 +160,12 @@ TEST(CaseFileErrors, NegativeSize) {
 }
 
 TEST(CaseFileErrors, UnknownSetKeyNamesSet) {
+  // A typo in a sweep must stop it, and the message must point at the command line.
   expectRejected(kValidCase, {"--set", "domain.nxx=32"}, "domain.nxx", "--set");
 }
 
 TEST(CaseFileErrors, UnknownSetTableNamesSet) {
+  // --set may create tables, but only known ones.
   expectRejected(kValidCase, {"--set", "fluids.tau=0.7"}, "fluids", "--set");
 }
 
@@ -171,10 +175,12 @@ TEST(CaseFileErrors, UnpairedPeriodic) {
 }
 
 TEST(CaseFileErrors, MissingRequiredKey) {
+  // domain.ny has no sensible default; the message points at the [domain] header (line 3).
   expectRejected(replaceLine(kValidCase, 5, ""), {}, "domain.ny: required key is missing", at(3));
 }
 
 TEST(CaseFileErrors, UnknownEnumValue) {
+  // Enumerations accept only their listed strings.
   expectRejected(replaceLine(kValidCase, 10, "flow = \"periodc\""), {}, "boundary.left.flow = \"periodc\"", at(10));
 }
 
@@ -185,6 +191,7 @@ TEST(CaseFileErrors, MachAboveLimit) {
 }
 
 TEST(CaseFileErrors, InvalidToml) {
+  // toml++ syntax errors keep their line.
   expectRejected(replaceLine(kValidCase, 5, "ny = = 8"), {}, "invalid TOML", at(5));
 }
 
@@ -309,6 +316,7 @@ TEST(UnitConversion, CouetteCaseWallSpeedInLatticeUnits) {
 }
 
 TEST(UnitConversion, ShippedCasesLoad) {
+  // Every case in cases/ must pass the same strict checks as user cases.
   for (const char* name : {"natural-convection-cavity", "poiseuille", "couette", "conduction"}) {
     const std::string path = std::string(THERMOSED_SOURCE_DIR) + "/cases/" + name + ".toml";
     EXPECT_NO_THROW(convertUnits(loadCase(path))) << path;
@@ -334,6 +342,7 @@ TEST(InitialState, LinearAndTaylorGreen) {
 }
 
 TEST(CaseJson, EveryDefaultIsFilled) {
+  // summary.json's `case` must show what ran: given values and the defaults the file left out.
   const std::string j = caseToJson(parseCaseText(kValidCase, "case.toml")).dump();
   for (const char* key : {"\"tau\": 0.8", "\"collision\": \"bgk\"", "\"steady_tolerance\": 0", "\"format\": \"vti\"",
                           "\"flow\": \"periodic\"", "\"views\""})
