@@ -282,6 +282,17 @@ TEST(CaseSet, CreatesMissingTable) {
   EXPECT_TRUE(convertUnits(spec).lattice.thermal);
 }
 
+TEST(CaseSet, MissingArrayElementNamesSet) {
+  // body[0] on a case without [[body]]: nothing to override, and the message says so.
+  try {
+    parseCaseText(kValidCase, "case.toml", {"body[0].diameter=10"});
+    FAIL() << "accepted";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.file(), "--set");
+    EXPECT_NE(std::string(e.what()).find("no such element"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CaseSet, OverrideThroughTheProgram) {
   // End to end: the override reaches summary.json's `case` object.
   TempDir dir;
@@ -303,6 +314,24 @@ TEST(UnitConversion, PhysicalUnitsWorkedExample) {
   const LatticeSetup b = convertUnits(parseCaseText(base + "tau = 0.65\n", "dkt.toml"));
   EXPECT_NEAR(b.dt, 5e-4, 1e-15);
   EXPECT_EQ(b.lattice.tau_f, 0.65);
+}
+
+TEST(UnitConversion, PhysicalBuoyancy) {
+  // physics.md Sec. 2.7: g_lat = g dt^2 / dx; temperatures are not rescaled, so the lattice
+  // buoyancy per unit temperature is g dt^2 / dx * beta, pointing against gravity (Sec. 2.5).
+  // Water-like: dx = 1e-4 m, nu = 1e-6 m^2/s, dt = 1e-3 s, beta = 2e-4 1/K.
+  const LatticeSetup s = convertUnits(parseCaseText(
+      "[case]\nname = \"w\"\n[domain]\nnx = 32\nny = 32\ndx = 1e-4\n"
+      "[fluid]\nunits = \"physical\"\nviscosity = 1e-6\ntime_step = 1e-3\n"
+      "[heat]\nexpansion = 2e-4\ngravity = 9.81\ndiffusivity = 1.4e-7\n",
+      "w.toml"));
+  const double gbeta = 9.81 * 1e-3 * 1e-3 / 1e-4 * 2e-4;
+  EXPECT_DOUBLE_EQ(s.lattice.buoyancy.y(), gbeta);
+  EXPECT_DOUBLE_EQ(s.nu, 1e-6 * 1e-3 / 1e-8);
+  EXPECT_DOUBLE_EQ(s.alpha, 1.4e-7 * 1e-3 / 1e-8);
+  EXPECT_NEAR(s.prandtl, 1e-6 / 1.4e-7, 1e-12);
+  // Ra = g beta dT L^3 / (nu alpha) with L = ny = 32 nodes, dT = 1.
+  EXPECT_NEAR(s.rayleigh, gbeta * 32.0 * 32.0 * 32.0 / (s.nu * s.alpha), 1e-9 * s.rayleigh);
 }
 
 TEST(UnitConversion, CouetteCaseWallSpeedInLatticeUnits) {
