@@ -5,11 +5,11 @@
 
 #include <memory>
 
-#include "render/synthetic_scene.hpp"
 #include "sim/snapshot_buffer.hpp"
 
 #ifdef THERMOSED_WITH_RENDER
 #include "render/frame_writer.hpp"
+#include "render/synthetic_scene.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/scene_pipeline.hpp"
 #endif
@@ -18,7 +18,10 @@ using namespace thermosed;
 
 static void BM_SnapshotHandoff(benchmark::State& state) {
   SnapshotBuffer buffer(SnapshotBuffer::Mode::LatestOnly);
-  auto s = std::make_shared<const Snapshot>(syntheticSnapshot(64, 64, 10, 10));
+  auto snapshot = std::make_shared<Snapshot>();
+  snapshot->nx = snapshot->ny = 64;
+  snapshot->temperature.assign(64 * 64, 1.0);
+  std::shared_ptr<const Snapshot> s = snapshot;
   for (auto _ : state) {
     buffer.publish(s);
     benchmark::DoNotOptimize(buffer.tryTake());

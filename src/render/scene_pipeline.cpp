@@ -3,6 +3,7 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkGlyphSource2D.h>
@@ -82,6 +83,30 @@ double robustAbsMax(const std::vector<double>& v) {
   return a[k];
 }
 
+// Round tick values (1, 2 or 5 times a power of ten) inside [lo, hi], and a printf
+// format that shows them without noise digits.
+void niceTicks(double lo, double hi, vtkDoubleArray* ticks, std::string& format) {
+  ticks->Reset();
+  const double span = hi - lo;
+  if (!(span > 0) || !std::isfinite(span)) {
+    ticks->InsertNextValue(lo);
+    format = "%.4g";
+    return;
+  }
+  const double raw = span / 4.0, magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / magnitude;
+  const double step = (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * magnitude;
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * span; t += step)
+    ticks->InsertNextValue(std::abs(t) < 1e-12 * step ? 0.0 : t);
+  const double largest = std::max(std::abs(lo), std::abs(hi));
+  if (step >= 1e-4 && largest < 1e6) {
+    const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+    format = "%." + std::to_string(decimals) + "f";
+  } else {
+    format = "%.1e";
+  }
+}
+
 struct ViewState {
   std::string wanted;  // what the user asked for
   std::string shown;   // what it shows now
@@ -94,6 +119,8 @@ struct ViewState {
   vtkNew<vtkScalarBarActor> bar;
   vtkNew<vtkTextActor> title;
   vtkNew<vtkTextActor> unit;  // the colour bar's quantity and unit, left of the bar
+  vtkNew<vtkDoubleArray> ticks;
+  std::string tick_format;
   ColorMap map = ColorMap::Inferno;
   double lo = 0, hi = 1;        // smoothed range shown on the bar
   bool has_range = false;
@@ -225,7 +252,8 @@ struct ScenePipeline::Impl {
     v.bar->SetLookupTable(v.lut);
     v.bar->SetOrientationToHorizontal();
     v.bar->SetNumberOfLabels(5);
-    v.bar->SetLabelFormat("%.4g");
+    v.bar->SetUseCustomLabels(true);
+    v.bar->SetCustomLabels(v.ticks);
     v.bar->SetTitle(" ");  // the unit is a separate text left of the bar: VTK would overlap it with the labels
     v.bar->UnconstrainedFontSizeOn();
     v.bar->SetTextPositionToPrecedeScalarBar();
@@ -457,8 +485,12 @@ struct ScenePipeline::Impl {
     double cur[2];
     v.lut->GetTableRange(cur);
     const double span = std::max(v.hi - v.lo, 1e-300);
-    if (std::abs(cur[0] - v.lo) > 0.005 * span || std::abs(cur[1] - v.hi) > 0.005 * span)
+    if (std::abs(cur[0] - v.lo) > 0.005 * span || std::abs(cur[1] - v.hi) > 0.005 * span || cur[0] == cur[1]) {
       v.lut->SetTableRange(v.lo, v.hi);
+      niceTicks(v.lo, v.hi, v.ticks, v.tick_format);
+      v.bar->SetLabelFormat(v.tick_format.c_str());
+      v.bar->Modified();
+    }
   }
 
   const ViewState* viewShowing(const std::string& field) const {
