@@ -173,8 +173,9 @@ struct ScenePipeline::Impl {
   double update_ms = 0;
 
   vtkNew<vtkRenderStepsPass> render_steps;
-  vtkNew<vtkRenderer> overlay;
-  vtkNew<vtkTextActor> annotation;
+  vtkNew<vtkRenderer> backdrop;  // whole frame: grid cells without a view get the background too
+  vtkNew<vtkTextActor> annotation;  // time and step, in the title row of the top-right view
+  ViewState* annotated = nullptr;
 
   vtkNew<vtkPolyData> particles;
   vtkNew<vtkPoints> particle_points;
@@ -199,7 +200,10 @@ struct ScenePipeline::Impl {
 
   Impl(vtkRenderWindow* w, SceneOptions o) : window(w), options(std::move(o)) {
     options.validate();
-    window->SetNumberOfLayers(2);
+    backdrop->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
+    backdrop->SetViewport(0, 0, 1, 1);
+    backdrop->InteractiveOff();
+    window->AddRenderer(backdrop);  // first, so the views draw over it
     setupParticles();
     setupTrails();
     setupArrows();
@@ -209,15 +213,10 @@ struct ScenePipeline::Impl {
       setupView(*v);
       views.push_back(std::move(v));
     }
-    overlay->SetLayer(1);
-    overlay->InteractiveOff();
-    overlay->SetViewport(0, 0, 1, 1);
     styleText(annotation->GetTextProperty(), 15);
     annotation->GetTextProperty()->SetJustificationToRight();
     annotation->GetTextProperty()->SetVerticalJustificationToTop();
     annotation->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    overlay->AddActor2D(annotation);
-    window->AddRenderer(overlay);
   }
 
   void setupView(ViewState& v) {
@@ -387,12 +386,24 @@ struct ScenePipeline::Impl {
       cam->SetParallelScale(v.world_per_pixel * v.ph / 2.0);
       cam->SetClippingRange(1.0, 2.0 * kCameraZ);
 
-      v.bar->SetPosition(0.22, 1.0 / v.ph);
+      // Title row just above the drawn field and colour bar just below it, so that a
+      // wide domain does not leave them stranded at the edges of a tall viewport.
+      const double field_top = v.ph / 2.0 + (ny - 0.5 - v.focal_y) / v.world_per_pixel;
+      const double field_bottom = v.ph / 2.0 + (-0.5 - v.focal_y) / v.world_per_pixel;
+      const double title_y = std::min(v.ph - 6.0, field_top + kTopMargin - 6.0);
+      const double bar_y = std::max(1.0, field_bottom - kBottomMargin + 1.0);
+      v.bar->SetPosition(0.22, bar_y / v.ph);
       v.bar->SetPosition2(0.70, (kBottomMargin - 8.0) / v.ph);
-      v.unit->SetPosition(0.20, (kBottomMargin - 19.0) / v.ph);
-      v.title->SetPosition(double(kSideMargin) / v.pw, 1.0 - 6.0 / v.ph);
+      v.unit->SetPosition(0.20, (bar_y + kBottomMargin - 20.0) / v.ph);
+      v.title->SetPosition(double(kSideMargin) / v.pw, title_y / v.ph);
+      if (k == cols - 1) {
+        if (annotated) annotated->renderer->RemoveActor2D(annotation);
+        annotated = &v;
+        v.renderer->AddActor2D(annotation);
+        annotation->SetPosition(1.0 - double(kSideMargin) / v.pw, (title_y - 1.0) / v.ph);
+      }
     }
-    annotation->SetPosition(1.0 - double(kSideMargin) / width, 1.0 - 7.0 / height);
+
   }
 
   void updateView(ViewState& v, const Snapshot& s) {
@@ -633,7 +644,7 @@ ScenePipeline::ScenePipeline(vtkRenderWindow* window, SceneOptions options)
 
 ScenePipeline::~ScenePipeline() {
   for (auto& v : impl_->views) impl_->window->RemoveRenderer(v->renderer);
-  impl_->window->RemoveRenderer(impl_->overlay);
+  impl_->window->RemoveRenderer(impl_->backdrop);
 }
 
 void ScenePipeline::update(const Snapshot& snapshot) { impl_->update(snapshot); }
