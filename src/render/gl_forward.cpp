@@ -176,6 +176,13 @@ bool forwardingActive() {
          dlsym(RTLD_DEFAULT, "glXGetProcAddressARB") == reinterpret_cast<void*>(&::glXGetProcAddressARB);
 }
 
+std::string fallbackLibrary(const char* name) {
+  Dl_info info{};
+  void* f = glvndSymbol(name);
+  if (!f || !dladdr(f, &info) || !info.dli_fname) return {};
+  return info.dli_fname;
+}
+
 int forwardedFunctionCount() {
 #define THERMOSED_GL_COUNT(ret, name, params, args) +1
   return 3 + (0 THERMOSED_GL_FUNCTIONS(THERMOSED_GL_COUNT));

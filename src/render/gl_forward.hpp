@@ -10,12 +10,19 @@
 // The executable must also export its symbols (ENABLE_EXPORTS) so that VTK's
 // libraries bind to these definitions instead of glvnd's.
 
+#include <string>
+
 namespace thermosed::gl {
 
 // True when the process-wide definitions of the forwarded GL entry points are the ones
 // of gl_forward.cpp (the executable exports them). When false, VTK's direct GL 1.x calls
 // go to glvnd and an OSMesa frame comes out empty; OffscreenContext refuses to start.
 bool forwardingActive();
+
+// The shared library a forwarded function falls back to when no OSMesa context is
+// current (for a GLFW/GLX window): glvnd's libOpenGL/libGLX, never libOSMesa. Empty if
+// the symbol is not found.
+std::string fallbackLibrary(const char* name);
 
 // How many of the forwarded functions exist (for the report of `thermosed bench render`).
 int forwardedFunctionCount();

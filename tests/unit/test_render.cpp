@@ -100,6 +100,16 @@ TEST(OffscreenContext, ForwardingIsLinkedAndViewportsRender) {
   EXPECT_TRUE(near(pixel(ctx, 60, 40), {0, 0, 255}, 0));
 }
 
+TEST(OffscreenContext, WithoutOSMesaCurrentCallsGoToGlvndNotOSMesa) {
+  // What a GLFW/GLX window gets: RTLD_NEXT alone would find libOSMesa's no-op copies.
+  for (const char* f : {"glClear", "glViewport", "glReadPixels"}) {
+    const std::string lib = gl::fallbackLibrary(f);
+    EXPECT_TRUE(lib.find("libOpenGL") != std::string::npos || lib.find("libGL.so") != std::string::npos)
+        << f << " -> " << lib;
+  }
+  EXPECT_NE(gl::fallbackLibrary("glXGetProcAddressARB").find("libGLX"), std::string::npos);
+}
+
 TEST(ScenePipeline, FieldColoursAndParticlesLandWhereExpected) {
   OffscreenContext ctx(320, 240);
   SceneOptions o;
