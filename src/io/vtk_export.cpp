@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -300,7 +301,9 @@ void VtkSeriesWriter::writeCollection() const {
          "  <Collection>\n";
   char time[40];
   for (const auto& e : entries_) {
-    std::snprintf(time, sizeof time, "%.17g", e.time);
+    // Shortest form that reads back exactly: 0.1 rather than 0.10000000000000001.
+    std::snprintf(time, sizeof time, "%.15g", e.time);
+    if (std::strtod(time, nullptr) != e.time) std::snprintf(time, sizeof time, "%.17g", e.time);
     xml << "    <DataSet timestep=\"" << time << "\" part=\"" << e.part << "\" name=\"" << kPartNames[e.part]
         << "\" file=\"" << e.file << "\"/>\n";
   }
