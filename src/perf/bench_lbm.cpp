@@ -36,6 +36,9 @@ double timeBatch(Lattice& lat, int steps) {
 // The kernel and the bandwidth probe alternate in rounds, and the best of each is kept:
 // on a shared machine both then see the same background load.
 std::pair<double, double> measure(Lattice& lat, int threads, double seconds) {
+  const int streams = 9 * (lat.config().thermal ? 2 : 1);
+  const long elements = static_cast<long>(lat.paddedSize());
+  const bool dbl = lat.config().precision == Precision::Double;
   lat.advance(4);  // warm-up: first touch, both AA parities
   const int rounds = 5;
   // Steps per batch sized to ~seconds / (2 rounds).
@@ -44,7 +47,11 @@ std::pair<double, double> measure(Lattice& lat, int threads, double seconds) {
   const int steps = std::max(2, static_cast<int>(first * 1e6 * seconds / (2.0 * rounds) / nodes) / 2 * 2);
   double best_mlups = first, best_gbs = 0.0;
   for (int r = 0; r < rounds; ++r) {
-    best_gbs = std::max(best_gbs, measureTriadBandwidth(threads, seconds / (2.0 * rounds)));
+    // Roofline: the best of the STREAM triad and the kernel's own access pattern without
+    // its arithmetic (the same arrays read and written in place).
+    best_gbs = std::max(best_gbs, measureTriadBandwidth(threads, seconds / (4.0 * rounds)));
+    best_gbs = std::max(best_gbs, dbl ? measureInPlaceStreams<double>(threads, streams, elements, seconds / (4.0 * rounds))
+                                      : measureInPlaceStreams<float>(threads, streams, elements, seconds / (4.0 * rounds)));
     best_mlups = std::max(best_mlups, timeBatch(lat, steps));
   }
   return {best_mlups, best_gbs};

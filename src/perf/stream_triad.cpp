@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <memory>
+#include <vector>
 
 #include <unistd.h>
 
@@ -71,5 +72,44 @@ double measureTriadBandwidth(int threads, double seconds, long n) {
   } while (reps < 2 || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds);
   return best;
 }
+
+}  // namespace thermosed
+
+namespace thermosed {
+
+template <class Real>
+double measureInPlaceStreams(int threads, int streams, long elements, double seconds) {
+  std::vector<Real*> arrays(static_cast<std::size_t>(streams));
+  const std::size_t pad = 64;  // keep the arrays off a common 4 KiB offset, as the lattice does
+  std::vector<Real> storage(static_cast<std::size_t>(streams) * (static_cast<std::size_t>(elements) + pad));
+  for (int s = 0; s < streams; ++s) arrays[s] = storage.data() + s * (static_cast<std::size_t>(elements) + pad) + s * 7;
+  const long n = elements - 8 * streams;
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long i = 0; i < n; ++i)
+    for (int s = 0; s < streams; ++s) arrays[s][i] = Real(1);
+  double best = 0.0;
+  const auto start = std::chrono::steady_clock::now();
+  int reps = 0;
+  do {
+    const auto t0 = std::chrono::steady_clock::now();
+    const long block = 1024;
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (long b = 0; b < n; b += block) {
+      const long e = std::min(n, b + block);
+      for (int s = 0; s < streams; ++s) {
+        Real* __restrict a = arrays[s];
+#pragma omp simd
+        for (long i = b; i < e; ++i) a[i] = a[i] * Real(0.999) + Real(0.001);
+      }
+    }
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::max(best, 2.0 * sizeof(Real) * streams * static_cast<double>(n) / dt / 1e9);
+    ++reps;
+  } while (reps < 2 || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds);
+  return best;
+}
+
+template double measureInPlaceStreams<float>(int, int, long, double);
+template double measureInPlaceStreams<double>(int, int, long, double);
 
 }  // namespace thermosed

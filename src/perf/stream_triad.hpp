@@ -15,3 +15,14 @@ double measureTriadBandwidth(int threads, double seconds = 0.5, long elements = 
 long lastLevelCacheBytes();
 
 }  // namespace thermosed
+
+namespace thermosed {
+
+// The lattice kernel's memory traffic without its arithmetic: `streams` arrays of
+// `elements` values of type Real, each read and written back in place by one sweep
+// (as the AA kernel does with its 9 or 18 population arrays). GB/s counting a read and
+// a write of every value; best over repeats for `seconds`.
+template <class Real>
+double measureInPlaceStreams(int threads, int streams, long elements, double seconds);
+
+}  // namespace thermosed
