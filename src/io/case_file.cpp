@@ -623,7 +623,7 @@ void parseSide(TableReader& t, CaseSpec& spec, Side side) {
   t.readChoice("flow", flow, {"wall", "periodic", "inlet", "outflow"});
   const bool has_velocity = t.read("velocity", s.flow.velocity);
   const bool has_profile = t.readChoice("profile", profile, {"uniform", "parabolic"});
-  const bool has_thermal = t.readChoice("thermal", thermal, {"temperature", "flux", "adiabatic"});
+  t.readChoice("thermal", thermal, {"temperature", "flux", "adiabatic"});
   const bool has_temperature = t.read("temperature", s.thermal.temperature);
   const bool has_flux = t.read("flux", s.thermal.flux);
 
@@ -654,7 +654,6 @@ void parseSide(TableReader& t, CaseSpec& spec, Side side) {
     for (const char* k : {"thermal", "temperature", "flux"}) t.forbid(k, "needs a [heat] table");
     return;
   }
-  (void)has_thermal;
   if (thermal == "temperature") {
     s.thermal.kind = ThermalBoundaryKind::FixedTemperature;
     t.require("temperature");
@@ -1003,7 +1002,6 @@ void applySet(toml::table& root, const std::string& arg, ParseContext& ctx) {
   const std::string value = trim(arg.substr(eq + 1));
 
   std::vector<SetSegment> segs;
-  std::string normalized;
   std::stringstream ss(key);
   for (std::string part; std::getline(ss, part, '.');) {
     SetSegment seg;
@@ -1053,8 +1051,7 @@ void applySet(toml::table& root, const std::string& arg, ParseContext& ctx) {
     if (!next->is_table()) throw CaseError(kSetOrigin, 0, key, value, path + " is not a table");
     cur = next->as_table();
   }
-  normalized = path;
-  ctx.set_paths.push_back(normalized);
+  ctx.set_paths.push_back(path);  // normalised: "body[0].diameter"
 }
 
 }  // namespace
