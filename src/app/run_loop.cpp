@@ -38,6 +38,11 @@ Json diagnosticsJson(const std::map<std::string, double>& d) {
 
 int runSimulation(const CaseSpec& spec, const LatticeSetup& setup, const RunOptions& options) {
   namespace fs = std::filesystem;
+  if (options.interactive) {
+    // Said plainly rather than ignored: the ImGui/GLFW window is not part of this build yet.
+    std::fprintf(stderr, "thermosed: --gui: the interactive window is not available yet; use --frames DIR or --movie FILE.mp4\n");
+    return 2;
+  }
   const long total_steps = options.steps.value_or(setup.steps);
   const fs::path out_dir = options.out_dir.empty() ? fs::path("out") / spec.name : fs::path(options.out_dir);
 
