@@ -36,7 +36,12 @@ list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/render/gl_forward\\.cpp$")  # OBJECT library below
 if(NOT THERMOSED_WITH_RENDER)
   list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/render/.*")
-  list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/io/vtk_.*")
+  # The VTK XML exports need only VTK's IO modules, not OpenGL: they stay in a build
+  # without the render side (e.g. ThreadSanitizer) whenever VTK is installed.
+  find_package(VTK 9.1 QUIET COMPONENTS CommonCore CommonDataModel IOXML)
+  if(NOT VTK_FOUND)
+    list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/io/vtk_.*")
+  endif()
 endif()
 
 add_library(thermosed_core STATIC ${THERMOSED_SOURCES})
@@ -62,7 +67,7 @@ if(THERMOSED_WITH_RENDER)
     RenderingFreeType RenderingAnnotation ImagingCore FiltersSources FiltersCore)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
   target_link_libraries(thermosed_core PUBLIC ${VTK_LIBRARIES} PkgConfig::OSMESA ${CMAKE_DL_LIBS})
-  target_compile_definitions(thermosed_core PUBLIC THERMOSED_WITH_RENDER=1)
+  target_compile_definitions(thermosed_core PUBLIC THERMOSED_WITH_RENDER=1 THERMOSED_WITH_VTK_IO=1)
 
   # The GL forwarding functions (src/render/gl_forward.cpp) are referenced by nobody
   # that the linker sees (only VTK's shared libraries call glClear & co.), so as a
@@ -75,6 +80,9 @@ if(THERMOSED_WITH_RENDER)
   target_include_directories(thermosed_glforward PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(thermosed_glforward PUBLIC PkgConfig::OSMESA ${CMAKE_DL_LIBS})
   target_link_libraries(thermosed_core INTERFACE thermosed_glforward $<TARGET_OBJECTS:thermosed_glforward>)
+elseif(VTK_FOUND)
+  target_link_libraries(thermosed_core PUBLIC ${VTK_LIBRARIES})
+  target_compile_definitions(thermosed_core PUBLIC THERMOSED_WITH_VTK_IO=1)
 endif()
 
 add_executable(thermosed src/app/main.cpp)

@@ -1,6 +1,6 @@
 // Round trip of the VTK XML exports through VTK's own readers, and of the .pvd index
 // through VTK's XML parser: what ParaView will see.
-#ifdef THERMOSED_WITH_RENDER
+#ifdef THERMOSED_WITH_VTK_IO
 #include <gtest/gtest.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -30,6 +30,14 @@ using namespace thermosed;
 namespace {
 
 constexpr double kDx = 1e-3, kDt = 1e-4;  // 1 mm, 0.1 ms: velocity factor 10 m/s
+
+#if defined(__SANITIZE_THREAD__)
+// VTK's TBB thread pool is not instrumented, so ThreadSanitizer reports its internal
+// hand-offs as races. The exports run on one thread anyway: keep VTK sequential here
+// (read when VTK first uses its SMP tools, after static initialisation; vtkSMPTools.h
+// itself does not compile as C++20 in VTK 9.1).
+[[maybe_unused]] const bool kSequentialVtk = ::setenv("VTK_SMP_BACKEND_IN_USE", "Sequential", 0) == 0;
+#endif
 
 Snapshot synthetic(long step, int nx = 6, int ny = 4) {
   Snapshot s;
