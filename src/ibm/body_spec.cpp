@@ -21,8 +21,8 @@ void validateBodySpec(const BodySpec& s) {
     throw std::runtime_error(who + "forcing_iterations and thermal_iterations must be >= 1");
   if (!(s.probe_spacing > 0.0)) throw std::runtime_error(who + "probe_spacing must be positive");
   if (s.thermal == ThermalCondition::Neumann && s.neumann_scheme == NeumannScheme::FluxJump &&
-      2.0 * s.probe_spacing >= s.radius() && !s.fluid_inside)
-    throw std::runtime_error(who + "the interior Neumann probes (2 * probe_spacing) must lie inside the body");
+      s.probeOffset() + 2.0 * s.probe_spacing >= s.radius() && !s.fluid_inside)
+    throw std::runtime_error(who + "the interior Neumann probes (probe_offset + 2 probe_spacing) must lie inside the body");
 }
 
 }  // namespace thermosed::ibm

@@ -17,7 +17,13 @@
 //   heat_flux = 0.0               Neumann flux q leaving the body per unit surface [lattice T dx/dt],
 //                                 with rho c_p = 1: dT/dn|fluid = -q / alpha (physics.md Sec. 3.5)
 //   neumann_scheme = "flux-jump"  "flux-jump" (Sec. 3.5 steps 1-4) | "line-source" (step 5)
-//   probe_spacing = 1.5           h_p of the Neumann probes [lattice spacings]
+//   probe_spacing = 1.0           h_p of the Neumann probes [lattice spacings]
+//   probe_offset = -1             a: the probes sit at X_l +- (a + k h_p) n_l, k = 0, 1, 2; -1 = the
+//                                 kernel's full width (twice its half-width: the spread source
+//                                 smears T over one half-width, the probe's own stencil over
+//                                 another), so the probes read the unsmeared field. a = 0 is
+//                                 physics.md Sec. 3.5 step 2 verbatim (T^0 at the marker itself).
+//                                 The default shrinks to keep the deepest probe 1 node inside.
 //   thermal_iterations = 1        Dirichlet: > 1 iterates the heat-source correction
 //   thermal_tolerance = 0.0       stops early when max |T_w - I[T]| < tolerance
 //   reference_velocity = 0.0      U_inf for Cd and Cl (0: coefficients not reported)
@@ -25,6 +31,7 @@
 //   internal_fluid = "auto"       "auto" | "on" | "off": add d/dt of the momentum and heat of the
 //                                 fluid inside the body (Sec. 3.6(b)); auto = on when it moves
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -53,7 +60,13 @@ struct BodySpec {
   double temperature = 1.0;
   double heat_flux = 0.0;
   NeumannScheme neumann_scheme = NeumannScheme::FluxJump;
-  double probe_spacing = 1.5;
+  double probe_spacing = 1.0;
+  double probe_offset = -1.0;  // < 0: 2 supportRadius(kernel), reduced to fit inside small bodies
+  double probeOffset() const {
+    if (probe_offset >= 0.0) return probe_offset;
+    const double room = fluid_inside ? 1e300 : radius() - 2.0 * probe_spacing - 1.0;
+    return std::max(0.0, std::min(2.0 * supportRadius(kernel), room));
+  }
   int thermal_iterations = 1;
   double thermal_tolerance = 0.0;
 

@@ -15,6 +15,32 @@ namespace thermosed::ibm {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Value and first derivative at s = 0 of the quadratic through (s_j, T_j), j = 0..2
+// (Lagrange weights): the one-sided surface extrapolation of physics.md Sec. 3.5 steps 2, 4, 6.
+struct Extrapolation {
+  double value[3], slope[3];
+};
+Extrapolation quadraticAtZero(const double s[3]) {
+  Extrapolation e{};
+  for (int j = 0; j < 3; ++j) {
+    const int a = (j + 1) % 3, b = (j + 2) % 3;
+    const double den = (s[j] - s[a]) * (s[j] - s[b]);
+    e.value[j] = (0.0 - s[a]) * (0.0 - s[b]) / den;
+    e.slope[j] = ((0.0 - s[a]) + (0.0 - s[b])) / den;
+  }
+  return e;
+}
+
+// Probe k of a Neumann marker sits at X_l + kProbeSide[k] (a + kProbeStep[k] h) n_l.
+constexpr int kProbes = 6;
+constexpr double kProbeSide[kProbes] = {-1, -1, -1, 1, 1, 1};
+constexpr double kProbeStep[kProbes] = {0, 1, 2, 0, 1, 2};
+double probeDistance(const BodySpec& s, int k) { return kProbeSide[k] * (s.probeOffset() + kProbeStep[k] * s.probe_spacing); }
+Extrapolation sideExtrapolation(const BodySpec& s, int side) {
+  const double d[3] = {probeDistance(s, side * 3), probeDistance(s, side * 3 + 1), probeDistance(s, side * 3 + 2)};
+  return quadraticAtZero(d);
+}
 }  // namespace
 
 ImmersedBodies::ImmersedBodies(std::vector<BodySpec> bodies, const LatticeConfig& config) {
@@ -27,6 +53,15 @@ ImmersedBodies::ImmersedBodies(std::vector<BodySpec> bodies, const LatticeConfig
     Body b;
     b.spec = std::move(bodies[i]);
     if (b.spec.name.empty()) b.spec.name = "body" + std::to_string(i);
+    if (b.spec.reference_velocity == 0.0) {
+      // Default U_inf for Cd and Cl: the inlet's velocity (the mean, 2/3 of the peak, if parabolic).
+      for (Side side : kAllSides) {
+        const FlowBoundary& fb = config.boundaries.flowAt(side);
+        if (fb.kind != FlowBoundaryKind::VelocityInlet) continue;
+        b.spec.reference_velocity = fb.velocity.norm() * (fb.parabolic ? 2.0 / 3.0 : 1.0);
+        break;
+      }
+    }
     validateBodySpec(b.spec);
     if (b.spec.thermal != ThermalCondition::None && !config.thermal)
       throw std::runtime_error("body '" + b.spec.name + "' has a thermal condition but the case has no [heat]");
@@ -66,13 +101,13 @@ void ImmersedBodies::buildGeometry() {
     b.end = points_.size();
   }
   marker_count_ = points_.size();
-  // Neumann flux-jump probes X_l + k h_p n_l, k = -2, -1, +1, +2 (physics.md Sec. 3.5 step 1).
+  // Neumann probes on both sides along the normal (physics.md Sec. 3.5 step 1).
   for (Body& b : bodies_) {
     b.probe_begin = points_.size();
     if (b.spec.thermal != ThermalCondition::Neumann) continue;
-    const double h = b.spec.probe_spacing;
     for (std::size_t l = 0; l < b.markers.size(); ++l)
-      for (double k : {-2.0, -1.0, 1.0, 2.0}) points_.push_back(b.markers.position[l] + k * h * b.markers.normal[l]);
+      for (int k = 0; k < kProbes; ++k)
+        points_.push_back(b.markers.position[l] + probeDistance(b.spec, k) * b.markers.normal[l]);
   }
   // One operator for every body: supports that overlap share their nodes.
   // A body's kernel applies to its own points; mixed kernels need one operator each,
@@ -149,6 +184,8 @@ void ImmersedBodies::thermalForcing(const Lattice& lattice) {
   const std::size_t nb = op_.bandSize(), np = points_.size();
   alpha_ = (lattice.config().tau_g - 0.5) / 3.0;  // alpha = c_s^2 (tau_g - 1/2) (physics.md Sec. 2.3)
   op_.interpolate(T_b_.data(), p_T_.data());  // T* at markers and probes
+  std::vector<Extrapolation> inner_extrapolation;
+  for (const Body& b : bodies_) inner_extrapolation.push_back(sideExtrapolation(b.spec, 0));
   for (const Body& b : bodies_) {
     const BodySpec& s = b.spec;
     for (std::size_t l = b.begin; l < b.end; ++l) {
@@ -159,10 +196,11 @@ void ImmersedBodies::thermalForcing(const Lattice& lattice) {
         if (s.neumann_scheme == NeumannScheme::LineSource) {
           S = s.heat_flux;  // sigma = -alpha gamma_w = q (Sec. 3.5 step 5)
         } else {
-          // sigma = alpha (dT/dn|- - gamma_w), gamma_w = -q/alpha, one-sided interior difference (Sec. 3.5 steps 2-3).
-          const std::size_t p = b.probe_begin + 4 * (l - b.begin);
-          const double h = s.probe_spacing;
-          const double grad_in = (3.0 * p_T_[l] - 4.0 * p_T_[p + 1] + p_T_[p]) / (2.0 * h);
+          // sigma = alpha (dT/dn|- - gamma_w), gamma_w = -q/alpha, one-sided interior derivative
+          // (Sec. 3.5 steps 2-3); with a = 0 this is (3 T^0 - 4 T^-1 + T^-2) / (2 h).
+          const std::size_t p = b.probe_begin + kProbes * (l - b.begin);
+          const Extrapolation& e = inner_extrapolation[&b - bodies_.data()];
+          const double grad_in = e.slope[0] * p_T_[p] + e.slope[1] * p_T_[p + 1] + e.slope[2] * p_T_[p + 2];
           S = alpha_ * grad_in + s.heat_flux;
         }
       }
@@ -341,7 +379,16 @@ void ImmersedBodies::updateDiagnostics(const Lattice& lattice) {
     const double dT_ref = s.temperature - s.reference_temperature;
     d.gradient_prescribed = s.thermal == ThermalCondition::Neumann ? -s.heat_flux / alpha_ : 0.0;
     for (std::size_t l = b.begin; l < b.end; ++l) {
-      const double Tl = surface_T_[l];
+      double Tl = surface_T_[l];
+      double grad = kNaN;
+      if (s.thermal == ThermalCondition::Neumann) {
+        // Fluid side: T_w and dT/dn|+ extrapolated from the probes beyond the smeared interface
+        // (Sec. 3.5 steps 4 and 6).
+        const std::size_t p = b.probe_begin + kProbes * (l - b.begin) + 3;
+        const Extrapolation e = sideExtrapolation(s, 1);
+        Tl = e.value[0] * surface_T_[p] + e.value[1] * surface_T_[p + 1] + e.value[2] * surface_T_[p + 2];
+        grad = e.slope[0] * surface_T_[p] + e.slope[1] * surface_T_[p + 1] + e.slope[2] * surface_T_[p + 2];
+      }
       Tsum += Tl;
       if (Tl > Tmax) {
         Tmax = Tl;
@@ -352,14 +399,8 @@ void ImmersedBodies::updateDiagnostics(const Lattice& lattice) {
         Nsum += source_[l] * volume_[l] / b.markers.arc * s.diameter / (alpha_ * dT_ref);
         slip = std::max(slip, std::fabs(s.temperature - Tl));
       } else {
-        const std::size_t p = b.probe_begin + 4 * (l - b.begin);
-        const double h = s.probe_spacing;
-        double grad = kNaN;
-        if (s.neumann_scheme == NeumannScheme::FluxJump) {
-          grad = (-3.0 * Tl + 4.0 * surface_T_[p + 2] - surface_T_[p + 3]) / (2.0 * h);  // Sec. 3.5 step 4
-          gsum += grad;
-          gerr = std::max(gerr, std::fabs(grad - d.gradient_prescribed));
-        }
+        gsum += grad;
+        gerr = std::max(gerr, std::fabs(grad - d.gradient_prescribed));
         Nsum += s.heat_flux * s.diameter / (alpha_ * (Tl - s.reference_temperature));
       }
     }
@@ -368,8 +409,8 @@ void ImmersedBodies::updateDiagnostics(const Lattice& lattice) {
     d.temperature_slip_max = slip;
     if (s.thermal == ThermalCondition::Neumann) {
       d.nusselt_mean_temperature = s.heat_flux * s.diameter / (alpha_ * (d.surface_temperature - s.reference_temperature));
-      d.gradient_achieved = s.neumann_scheme == NeumannScheme::FluxJump ? gsum / n : kNaN;
-      d.gradient_error_max = s.neumann_scheme == NeumannScheme::FluxJump ? gerr : kNaN;
+      d.gradient_achieved = gsum / n;
+      d.gradient_error_max = gerr;
     } else {
       d.nusselt_mean_temperature = d.nusselt;
     }
@@ -395,13 +436,13 @@ std::vector<SurfacePoint> ImmersedBodies::surface(std::size_t bi) const {
         p.temperature_extrapolated = kNaN;
         p.gradient = kNaN;
       } else {
-        const std::size_t q = b.probe_begin + 4 * k;
+        const std::size_t q = b.probe_begin + kProbes * k + 3;
+        const Extrapolation e = sideExtrapolation(s, 1);
         p.heat_flux = s.heat_flux;
-        p.temperature_extrapolated = 2.0 * surface_T_[q + 2] - surface_T_[q + 3];
-        p.gradient = s.neumann_scheme == NeumannScheme::FluxJump
-                         ? (-3.0 * p.temperature + 4.0 * surface_T_[q + 2] - surface_T_[q + 3]) / (2.0 * s.probe_spacing)
-                         : kNaN;
-        p.nusselt = s.heat_flux * s.diameter / (alpha_ * (p.temperature - s.reference_temperature));
+        p.temperature_extrapolated =
+            e.value[0] * surface_T_[q] + e.value[1] * surface_T_[q + 1] + e.value[2] * surface_T_[q + 2];
+        p.gradient = e.slope[0] * surface_T_[q] + e.slope[1] * surface_T_[q + 1] + e.slope[2] * surface_T_[q + 2];
+        p.nusselt = s.heat_flux * s.diameter / (alpha_ * (p.temperature_extrapolated - s.reference_temperature));
       }
     }
     out.push_back(p);
@@ -431,10 +472,8 @@ void ImmersedBodies::diagnostics(const Lattice& lattice, std::map<std::string, d
     } else {
       out[k + "nusselt_mean_temperature"] = d.nusselt_mean_temperature;
       out[k + "gradient_prescribed"] = d.gradient_prescribed;
-      if (b.spec.neumann_scheme == NeumannScheme::FluxJump) {
-        out[k + "gradient_achieved"] = d.gradient_achieved;
-        out[k + "gradient_error_max"] = d.gradient_error_max;
-      }
+      out[k + "gradient_achieved"] = d.gradient_achieved;
+      out[k + "gradient_error_max"] = d.gradient_error_max;
       out[k + "hottest_angle_deg"] = d.hottest_angle_deg;
     }
   }

@@ -7,8 +7,9 @@
 namespace thermosed::ibm {
 
 namespace {
-// Below this many entries a parallel region costs more than it saves.
-constexpr std::size_t kParallelThreshold = 4096;
+// Below this many entries (about 30 bodies of D = 40) a parallel region costs more than it
+// saves, and on a loaded machine its spinning threads cost far more.
+constexpr std::size_t kParallelThreshold = 1 << 16;
 
 int wrap(int i, int n) { return ((i % n) + n) % n; }
 }  // namespace

@@ -3,11 +3,12 @@
 // case is read (a self-registering object in a static library could be dropped by the
 // linker). See case_file.hpp for how to write a table parser.
 #include "io/case_file.hpp"
+#include "ibm/body_case_table.hpp"
 
 namespace thermosed {
 
 void registerFeatureCaseTables() {
-  // e.g. registerBodyCaseTable();   (src/ibm/body_spec.hpp)
+  ibm::registerBodyCaseTable();  // [[body]], src/ibm/body_case_table.cpp
 }
 
 }  // namespace thermosed

@@ -1,0 +1,306 @@
+#include "validation/ibm_checks.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ibm/delta_kernel.hpp"
+#include "validation/ibm_scenarios.hpp"
+
+namespace thermosed {
+
+namespace validation {
+
+namespace {
+
+using K = CheckResult::Kind;
+using ibm::DeltaKernel;
+using ibm::ThermalCondition;
+
+CheckResult check(std::string name, double value, double reference, double tolerance, K kind, std::string source,
+                  std::string note = {}) {
+  CheckResult c;
+  c.name = std::move(name);
+  c.value = value;
+  c.reference = reference;
+  c.tolerance = tolerance;
+  c.kind = kind;
+  c.source = std::move(source);
+  c.note = std::move(note);
+  return c;
+}
+
+// A reference marked [R] in physics.md that the run misses: kept failing, marked disputed.
+void disputeIfMissed(CheckResult& c, const std::string& why) {
+  if (c.passed()) return;
+  c.disputed = true;
+  c.note += (c.note.empty() ? "" : "; ") + why;
+}
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, a, b, c, d);
+  return buf;
+}
+
+double wrapDegrees(double a) {
+  while (a > 180.0) a -= 360.0;
+  while (a < -180.0) a += 360.0;
+  return a;
+}
+
+}  // namespace
+
+std::vector<CheckResult> ibmKernelChecks(const ValidationContext&) {
+  std::vector<CheckResult> out;
+  const char* src = "physics.md Sec. 3.2 (Peskin 2002; Roma, Peskin & Berger 1999): discrete moment identities";
+  for (DeltaKernel k : {DeltaKernel::Hat2, DeltaKernel::Roma3, DeltaKernel::Peskin4, DeltaKernel::Cosine4}) {
+    double m0 = 0.0, m1 = 0.0, m2 = 0.0;
+    for (int i = 0; i <= 200; ++i) {
+      const double x = i / 200.0;
+      double s0 = 0, s1 = 0, s2 = 0;
+      for (int j = -4; j <= 4; ++j) {
+        const double p = ibm::deltaWeight(k, x - j);
+        s0 += p;
+        s1 += (j - x) * p;
+        s2 += p * p;
+      }
+      m0 = std::max(m0, std::fabs(s0 - 1.0));
+      m1 = std::max(m1, std::fabs(s1));
+      const double target = k == DeltaKernel::Roma3 ? 0.5 : 3.0 / 8.0;
+      if (k != DeltaKernel::Hat2) m2 = std::max(m2, std::fabs(s2 - target));
+    }
+    const std::string n = "ibm.kernel." + ibm::kernelName(k);
+    out.push_back(check(n + ".sum_phi_minus_1", m0, 0.0, 1e-13, K::Below, src));
+    if (k == DeltaKernel::Cosine4)
+      out.push_back(check(n + ".first_moment_max", m1, 0.0, 0.0211, K::Below,
+                          std::string(src) + "; |m1| ~ 0.0210 for the cosine kernel"));
+    else
+      out.push_back(check(n + ".first_moment_max", m1, 0.0, 1e-13, K::Below, src));
+    if (k != DeltaKernel::Hat2) out.push_back(check(n + ".sum_phi2_error", m2, 0.0, 1e-13, K::Below, src));
+  }
+  return out;
+}
+
+std::vector<CheckResult> ibmRestAndHeatBalanceChecks(const ValidationContext&) {
+  std::vector<CheckResult> out;
+  const RestResult rest = runBodyAtRest(DeltaKernel::Peskin4, 200);
+  const char* src_rest = "physics.md Sec. 6.6: a body held still in fluid at rest feels no force (round-off)";
+  out.push_back(check("ibm.rest.max_marker_force", rest.max_marker_force, 0.0, 1e-13, K::Below, src_rest,
+                      "64x64 periodic, D = 20, Dirichlet T_w = 1 in fluid at T = 0, 3 MDF iterations, 200 steps"));
+  out.push_back(check("ibm.rest.max_body_force", rest.max_body_force, 0.0, 1e-12, K::Below, src_rest));
+  out.push_back(check("ibm.rest.max_velocity", rest.max_velocity, 0.0, 1e-14, K::Below, src_rest));
+  const char* src_heat =
+      "physics.md Sec. 6.6: heat injected by a Dirichlet body in a closed adiabatic box = change of sum T dx^2";
+  for (int iters : {1, 5}) {
+    const HeatBalanceResult h = runHeatBalance(DeltaKernel::Cosine4, 3000, iters);
+    out.push_back(check("ibm.heat_balance.thermal_iterations_" + std::to_string(iters) + ".relative_error",
+                        h.relative_error, 0.0, 1e-6, K::Below, src_heat,
+                        fmt("48x40 adiabatic walls, buoyancy on, 3000 steps: injected %.10g, content change %.10g",
+                            h.injected, h.content_change)));
+  }
+  return out;
+}
+
+std::vector<CheckResult> ibmAnnulusConductionChecks(const ValidationContext& ctx) {
+  std::vector<CheckResult> out;
+  AnnulusParams p;
+  p.gap = ctx.quick ? 20 : 40;
+  const std::string res = "gap L = " + std::to_string(p.gap) + " nodes (R_i = 5/8 L, R_o = 13/8 L), cosine4";
+  const char* src_d = "physics.md Sec. 5.2 exact conduction: T = ln(R_o/r)/ln(R_o/R_i), k_eq = 1";
+  p.inner = ThermalCondition::Dirichlet;
+  const AnnulusResult d = runAnnulus(p);
+  out.push_back(check("ibm.annulus.dirichlet.keq_inner", d.keq_inner, 1.0, 0.02, K::RelativeError, src_d,
+                      res + fmt(", %g steps", d.steps)));
+  out.push_back(check("ibm.annulus.dirichlet.profile_max_error", d.profile_error, 0.0, 0.02, K::Below, src_d,
+                      res + ", max |T - T_exact| / dT for R_i + 3 <= r <= R_o - 3"));
+  const char* src_n = "physics.md Sec. 5.2 exact conduction, Neumann inner: theta_i = (R_i/L) ln 2.6 = 0.5972";
+  for (auto scheme : {ibm::NeumannScheme::FluxJump, ibm::NeumannScheme::LineSource}) {
+    p.inner = ThermalCondition::Neumann;
+    p.neumann_scheme = scheme;
+    const AnnulusResult n = runAnnulus(p);
+    const std::string tag = scheme == ibm::NeumannScheme::FluxJump ? "flux_jump" : "line_source";
+    out.push_back(check("ibm.annulus.neumann." + tag + ".theta_inner", n.theta_inner, 0.5972, 0.02, K::RelativeError,
+                        src_n, res + fmt(", T_w extrapolated from the fluid side, %g steps", n.steps)));
+    if (scheme == ibm::NeumannScheme::FluxJump)
+      out.push_back(check("ibm.annulus.neumann.flux_jump.fluid_gradient", n.gradient_achieved, n.gradient_prescribed,
+                          0.05, K::RelativeError,
+                          "achieved fluid-side dT/dn vs prescribed -q/k (physics.md Sec. 3.5 step 4); tolerance [D]",
+                          "quadratic extrapolation from probes at 4, 5, 6 nodes outside the surface"));
+  }
+  return out;
+}
+
+std::vector<CheckResult> ibmCylinderDragChecks(const ValidationContext& ctx) {
+  std::vector<CheckResult> out;
+  const char* src = "physics.md Sec. 6.4 bands [C: cylinder-validation docstring; Dennis & Chang 1970, Fornberg 1980, "
+                    "Coutanceau & Bouard 1977]";
+  for (double Re : {20.0, 40.0}) {
+    CylinderFlowParams p;
+    p.reynolds = Re;
+    p.diameter = ctx.quick ? 10 : 20;
+    p.length = 40.0;
+    p.height = 30.0;  // blockage 3.3 %
+    p.upstream = 10.0;
+    p.steady_tolerance = 1e-6;
+    const CylinderFlowResult r = runCylinderFlow(p);
+    const std::string res = fmt("D = %g, %g x %g nodes, U = 0.1, cosine4, explicit single pass, %g steps", p.diameter,
+                                r.nx, r.ny, r.steps);
+    const std::string n = "ibm.cylinder.re" + std::to_string(static_cast<int>(Re));
+    if (Re == 20.0) {
+      out.push_back(check(n + ".cd", r.cd, 2.045, 0.045, K::Within, src, res + "; band 2.00-2.09"));
+      out.push_back(check(n + ".recirculation_length", r.recirculation, 0.925, 0.015, K::Within, src,
+                          res + "; band L_w/D 0.91-0.94"));
+    } else {
+      out.push_back(check(n + ".cd", r.cd, 1.54, 0.04, K::Within, src, res + "; band 1.50-1.58"));
+      out.push_back(check(n + ".recirculation_length", r.recirculation, 2.225, 0.125, K::Within, src,
+                          res + "; band L_w/D 2.10-2.35"));
+    }
+  }
+  return out;
+}
+
+std::vector<CheckResult> ibmSchaeferTurekChecks(const ValidationContext& ctx) {
+  CylinderFlowParams p;
+  p.schaefer_turek = true;
+  p.reynolds = 20.0;
+  p.diameter = ctx.quick ? 20 : 40;
+  p.steady_tolerance = 1e-6;
+  const CylinderFlowResult r = runCylinderFlow(p);
+  return {check("ibm.schaefer_turek_2d1.cd", r.cd, 5.58, 0.02, K::RelativeError,
+                "Schaefer & Turek 1996 2D-1, Cd in [5.57, 5.59] (physics.md Sec. 6.4 [C: cfd-flux CSV])",
+                fmt("D = %g, %g x %g nodes, U_mean = 0.1, cosine4, single pass, %g steps", p.diameter, r.nx, r.ny,
+                    r.steps))};
+}
+
+std::vector<CheckResult> ibmHeatedCylinderChecks(const ValidationContext& ctx) {
+  std::vector<CheckResult> out;
+  const double Res[3] = {10.0, 20.0, 40.0}, bharti[3] = {1.8623, 2.4653, 3.2825}, ldb[3] = {1.810, 2.409, 3.281};
+  for (int i = 0; i < 3; ++i) {
+    CylinderFlowParams p;
+    p.reynolds = Res[i];
+    p.prandtl = 0.7;
+    p.diameter = ctx.quick ? 10 : 20;
+    p.length = 40.0;
+    p.height = 20.0;
+    p.upstream = 10.0;
+    p.steady_tolerance = 1e-6;
+    p.thermal = ThermalCondition::Dirichlet;
+    const CylinderFlowResult d = runCylinderFlow(p);
+    p.thermal = ThermalCondition::Neumann;
+    const CylinderFlowResult n = runCylinderFlow(p);
+    const std::string res = fmt("D = %g, %g x %g nodes, Pr = 0.7, U = 0.1, cosine4, single pass", p.diameter, d.nx, d.ny);
+    const std::string tag = "ibm.heated_cylinder.re" + std::to_string(static_cast<int>(Res[i]));
+    CheckResult c = check(tag + ".dirichlet.nusselt", d.nusselt, bharti[i], 0.03, K::RelativeError,
+                          "Bharti, Chhabra & Eswaran 2007 [R] (physics.md Sec. 5.1)",
+                          res + fmt("; Lange-Durst-Breuer 1998 correlation %.3f (error %.1f%%); Cd %.4f", ldb[i],
+                                    100.0 * (d.nusselt / ldb[i] - 1.0), d.cd));
+    disputeIfMissed(c, "reference is a reconstruction [R]; see the convergence group for the resolution study");
+    out.push_back(c);
+    out.push_back(check(tag + ".neumann_over_dirichlet", n.nusselt / d.nusselt, 1.175, 0.075, K::Within,
+                        "Bharti et al. 2007 abstract [C]: UHF above CWT, by up to 15-20%; issue #3 band 10-25%",
+                        res + fmt("; Nu_UHF %.4f (surface mean of local Nu, T_w extrapolated from the fluid side), "
+                                  "Nu_CWT %.4f; 1/mean(theta_w) form %.4f",
+                                  n.nusselt, d.nusselt, n.nusselt_mean_temperature)));
+    out.push_back(check(tag + ".neumann.hottest_angle_deg", std::fabs(wrapDegrees(n.hottest_angle_deg)), 0.0, 10.0,
+                        K::Below, "physics.md Sec. 5.1 [R]: UHF surface hottest at the rear stagnation point (0 deg)",
+                        res + fmt("; |polar angle| of the hottest marker, flow along +x; fluid-side gradient %.5f vs "
+                                  "prescribed %.5f",
+                                  n.gradient_achieved, n.gradient_prescribed)));
+  }
+  return out;
+}
+
+std::vector<CheckResult> ibmKuehnGoldsteinChecks(const ValidationContext& ctx) {
+  std::vector<CheckResult> out;
+  const double Ras[2] = {1e3, 1e4}, keq_i[2] = {1.081, 2.010};
+  for (int i = 0; i < 2; ++i) {
+    AnnulusParams p;
+    p.gap = ctx.quick ? 20 : 40;
+    p.rayleigh = Ras[i];
+    p.buoyancy_velocity = 0.05;
+    const AnnulusResult d = runAnnulus(p);
+    const std::string tag = fmt("ibm.kuehn_goldstein.ra%.0e", Ras[i]);
+    CheckResult c = check(tag + ".keq_inner", d.keq_inner, keq_i[i], 0.03, K::RelativeError,
+                          "Kuehn & Goldstein 1976 table as reproduced by Shi, Zhao & Guo 2006 [R] (physics.md Sec. 5.2)",
+                          fmt("gap L = %g, Pr = 0.706, U_b = 0.05, cosine4; outer-ring k_eq %.4f; %g steps", p.gap,
+                              d.keq_outer, d.steps));
+    disputeIfMissed(c, "reference is a reconstruction [R]; the conduction limit of the same set-up is checked exactly "
+                       "in ibm-annulus-conduction");
+    out.push_back(c);
+    // Neumann variant (run and reported): at steady state the inner body must give exactly the
+    // prescribed heat, q 2 pi R_i, whatever the convection does.
+    p.inner = ThermalCondition::Neumann;
+    const AnnulusResult n = runAnnulus(p);
+    out.push_back(check(tag + ".neumann.theta_inner_reported", n.theta_inner, n.theta_inner, 0.0, K::Within,
+                        "report only (Hu et al. 2015 [R] gives no numbers): inner theta_i = (T_i - T_o) k / (q L)",
+                        fmt("conduction value 0.5972; fluid-side gradient %.5f vs prescribed %.5f; %g steps",
+                            n.gradient_achieved, n.gradient_prescribed, n.steps)));
+  }
+  return out;
+}
+
+std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
+  std::vector<CheckResult> out;
+  const int Ds[3] = {10, 20, 40};
+  double cd[3], nu[3];
+  long steps[3];
+  for (int i = 0; i < 3; ++i) {
+    CylinderFlowParams p;
+    p.reynolds = 20.0;
+    p.diameter = ctx.quick ? Ds[i] / 2 + 5 : Ds[i];  // quick: 10, 15, 25
+    p.length = ctx.quick ? 20.0 : 30.0;
+    p.height = ctx.quick ? 10.0 : 15.0;
+    p.upstream = ctx.quick ? 6.0 : 8.0;
+    p.steady_tolerance = 1e-6;
+    p.thermal = ThermalCondition::Dirichlet;
+    const CylinderFlowResult r = runCylinderFlow(p);
+    cd[i] = r.cd;
+    nu[i] = r.nusselt;
+    steps[i] = r.steps;
+  }
+  const double cd_ref = 2.045, nu_ref = 2.4653;
+  // Observed order from three resolutions with ratio 2 (Richardson): p = log2(|f1 - f2| / |f2 - f3|).
+  const double p_cd = std::log2(std::fabs(cd[0] - cd[1]) / std::fabs(cd[1] - cd[2]));
+  const double p_nu = std::log2(std::fabs(nu[0] - nu[1]) / std::fabs(nu[1] - nu[2]));
+  if (!ctx.out_dir.empty()) {
+    std::filesystem::create_directories(ctx.out_dir);
+    std::ofstream f(std::filesystem::path(ctx.out_dir) / "ibm_convergence.csv");
+    f << "# heated cylinder Re = 20, Pr = 0.7, Dirichlet, cosine4 single pass; references Cd 2.045 (Dennis & Chang), "
+         "Nu 2.4653 (Bharti [R])\n";
+    f << "diameter,cd,cd_error,nusselt,nusselt_error,steps\n";
+    for (int i = 0; i < 3; ++i)
+      f << (ctx.quick ? Ds[i] / 2 + 5 : Ds[i]) << ',' << cd[i] << ',' << cd[i] / cd_ref - 1.0 << ',' << nu[i] << ','
+        << nu[i] / nu_ref - 1.0 << ',' << steps[i] << '\n';
+    f << "# observed order (Richardson): cd " << p_cd << ", nusselt " << p_nu << "\n";
+  }
+  const std::string note = fmt("Cd %.4f, %.4f, %.4f; ", cd[0], cd[1], cd[2]) +
+                           fmt("Nu %.4f, %.4f, %.4f at D = 10, 20, 40; CSV ibm_convergence.csv", nu[0], nu[1], nu[2]);
+  const char* src = "physics.md Sec. 6.1 [R]: a diffuse-interface IBM converges at first order (order 1 +- 0.5) [D]";
+  out.push_back(check("ibm.convergence.re20.cd_order", p_cd, 1.0, 0.5, K::Within, src, note));
+  out.push_back(check("ibm.convergence.re20.nusselt_order", p_nu, 1.0, 0.5, K::Within, src, note));
+  return out;
+}
+
+}  // namespace validation
+
+std::vector<CheckGroup> ibmCheckGroups() {
+  using namespace validation;
+  return {
+      {"ibm-kernels", "delta kernels: partition of unity, first moment, sum of squares", ibmKernelChecks},
+      {"ibm-rest-heat-balance", "body at rest in fluid at rest; heat balance of a Dirichlet body in a closed box",
+       ibmRestAndHeatBalanceChecks},
+      {"ibm-annulus-conduction", "conduction in the R_o/R_i = 2.6 annulus: log profile, Neumann theta_i = 0.5972",
+       ibmAnnulusConductionChecks},
+      {"ibm-cylinder", "unconfined cylinder Re = 20, 40: drag and recirculation length bands", ibmCylinderDragChecks},
+      {"ibm-schaefer-turek", "confined cylinder, Schaefer & Turek 2D-1: Cd within 2% of 5.58", ibmSchaeferTurekChecks},
+      {"ibm-heated-cylinder", "forced convection Re = 10, 20, 40, Pr = 0.7: Dirichlet Nu, Neumann ratio, hottest point",
+       ibmHeatedCylinderChecks},
+      {"ibm-kuehn-goldstein", "natural convection in the concentric annulus, Ra = 1e3, 1e4", ibmKuehnGoldsteinChecks},
+      {"ibm-convergence", "heated cylinder Re = 20 at D = 10, 20, 40: observed order, CSV", ibmConvergenceChecks},
+  };
+}
+
+}  // namespace thermosed

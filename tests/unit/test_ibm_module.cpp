@@ -1,0 +1,221 @@
+// Immersed bodies as a module: exact invariants (physics.md Sec. 6.6), forcing options,
+// conduction in the annulus at modest resolution (Sec. 5.2), outputs and the [[body]] table.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "ibm/body_case_table.hpp"
+#include "ibm/immersed_bodies.hpp"
+#include "io/case_file.hpp"
+#include "validation/ibm_scenarios.hpp"
+
+using namespace thermosed;
+using namespace thermosed::ibm;
+using namespace thermosed::validation;
+
+TEST(IbmModule, BodyAtRestInFluidAtRestFeelsRoundOffForce) {
+  // physics.md Sec. 6.6: forces at round-off (here exactly zero: u* = 0 at every marker).
+  for (DeltaKernel k : {DeltaKernel::Roma3, DeltaKernel::Peskin4, DeltaKernel::Cosine4}) {
+    const RestResult r = runBodyAtRest(k, 50);
+    EXPECT_LT(r.max_marker_force, 1e-13) << kernelName(k);
+    EXPECT_LT(r.max_body_force, 1e-12) << kernelName(k);
+    EXPECT_LT(r.max_velocity, 1e-14) << kernelName(k);
+  }
+}
+
+TEST(IbmModule, HeatBalanceOfDirichletBodyInClosedAdiabaticBox) {
+  // physics.md Sec. 6.6: injected heat = change of sum T dx^2, to 1e-6 relative (issue #3).
+  for (int iters : {1, 4}) {
+    const HeatBalanceResult h = runHeatBalance(DeltaKernel::Cosine4, 1500, iters);
+    EXPECT_GT(h.injected, 10.0);
+    EXPECT_LT(h.relative_error, 1e-6) << "iterations " << iters;
+  }
+}
+
+namespace {
+// Uniform flow through a periodic box past a fixed body; returns the body's diagnostics.
+BodyDiagnostics periodicFlow(int forcing_iterations, int thermal_iterations, int steps) {
+  LatticeConfig cfg;
+  cfg.nx = 80;
+  cfg.ny = 48;
+  cfg.tau_f = 0.8;
+  cfg.thermal = true;
+  cfg.tau_g = 0.8;
+  for (auto& f : cfg.boundaries.flow) f.kind = FlowBoundaryKind::Periodic;
+  for (auto& t : cfg.boundaries.thermal) t.kind = ThermalBoundaryKind::Periodic;
+  BodySpec b;
+  b.position = {30.2, 23.6};
+  b.diameter = 14.0;
+  b.thermal = ThermalCondition::Dirichlet;
+  b.temperature = 1.0;
+  b.forcing_iterations = forcing_iterations;
+  b.thermal_iterations = thermal_iterations;
+  b.reference_velocity = 0.05;
+  ImmersedBodies ibm({b}, cfg);
+  ibm.requireFields(cfg);
+  auto lat = Lattice::create(cfg);
+  lat->initialize([](int, int) {
+    NodeMoments m;
+    m.ux = 0.05;
+    return m;
+  });
+  for (int s = 0; s < steps; ++s) {
+    ibm.beforeCollision(*lat);
+    lat->advance(1);
+    ibm.afterStep(*lat);
+  }
+  return ibm.bodyDiagnostics(0);
+}
+}  // namespace
+
+TEST(IbmModule, MultiDirectForcingAndThermalIterationsReduceSlip) {
+  // physics.md Sec. 3.3-3.4: one explicit pass under-enforces U_l and T_w (phi(0) = 1/2);
+  // iterating removes most of the slip.
+  const BodyDiagnostics one = periodicFlow(1, 1, 200), five = periodicFlow(5, 5, 200);
+  EXPECT_GT(one.velocity_slip_max, 0.0);
+  EXPECT_LT(five.velocity_slip_max, 0.5 * one.velocity_slip_max);
+  EXPECT_LT(five.temperature_slip_max, 0.5 * one.temperature_slip_max);
+  EXPECT_EQ(five.forcing_iterations_used, 5);
+  EXPECT_GT(one.cd, 0.0);  // drag points downstream
+  EXPECT_GT(one.heat_rate, 0.0);
+}
+
+TEST(IbmAnnulus, DirichletConductionLogProfileAtModestResolution) {
+  // physics.md Sec. 5.2: T = ln(R_o/r)/ln(R_o/R_i), k_eq = 1. Gap L = 20 nodes: the diffuse
+  // interface (about 0.4 dx per surface, first order, Sec. 6.1 [R]) costs about 4%; tolerance 6%.
+  AnnulusParams p;
+  p.gap = 20;
+  const AnnulusResult r = runAnnulus(p);
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(r.keq_inner, 1.0, 0.06);
+  EXPECT_LT(r.profile_error, 0.035);
+}
+
+TEST(IbmAnnulus, NeumannConductionInnerTemperatureAtModestResolution) {
+  // physics.md Sec. 5.2: theta_i = (R_i/L) ln 2.6 = 0.5972. Gap L = 20: tolerance 4% (the full
+  // check, 2%, runs at L = 40 in `thermosed validate`, group ibm-annulus-conduction).
+  AnnulusParams p;
+  p.gap = 20;
+  p.inner = ThermalCondition::Neumann;
+  for (auto scheme : {NeumannScheme::FluxJump, NeumannScheme::LineSource}) {
+    p.neumann_scheme = scheme;
+    const AnnulusResult r = runAnnulus(p);
+    EXPECT_TRUE(r.converged);
+    EXPECT_NEAR(r.theta_inner, 0.5972, 0.04 * 0.5972);
+    // Achieved fluid-side gradient next to the prescribed one (Sec. 3.5 step 4): within 10% here.
+    EXPECT_NEAR(r.gradient_achieved, r.gradient_prescribed, 0.1 * std::fabs(r.gradient_prescribed));
+  }
+}
+
+TEST(IbmCylinder, SchaeferTurekDragAtCoarseResolution) {
+  // Schaefer & Turek 1996 2D-1: Cd = 5.58 (physics.md Sec. 6.4 [C]). D = 10 only: the diffuse
+  // interface makes the body look about 1 dx larger (Sec. 6.4 IBM caveat), so 20% here; the
+  // 2% check runs at D = 40 in `thermosed validate` (group ibm-schaefer-turek).
+  CylinderFlowParams p;
+  p.schaefer_turek = true;
+  p.reynolds = 20.0;
+  p.diameter = 10;
+  p.steady_tolerance = 1e-5;
+  const CylinderFlowResult r = runCylinderFlow(p);
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(r.cd, 5.58, 0.2 * 5.58);
+  EXPECT_NEAR(r.cl, 0.0107, 0.05);  // Cl in [0.0104, 0.0110]: small, sign of the asymmetric channel
+}
+
+TEST(IbmModule, DiagnosticsSnapshotAndSurfaceCsv) {
+  LatticeConfig cfg;
+  cfg.nx = 60;
+  cfg.ny = 40;
+  cfg.thermal = true;
+  BodySpec b;
+  b.name = "disc";
+  b.position = {20, 20};
+  b.diameter = 16;
+  b.thermal = ThermalCondition::Neumann;
+  b.heat_flux = 0.01;
+  b.neumann_scheme = NeumannScheme::LineSource;
+  ImmersedBodies ibm({b}, cfg);
+  ibm.requireFields(cfg);
+  EXPECT_TRUE(cfg.external_force_field);
+  EXPECT_TRUE(cfg.heat_source_field);
+  auto lat = Lattice::create(cfg);
+  lat->initialize([](int, int) { return NodeMoments{}; });
+  for (int s = 0; s < 5; ++s) {
+    ibm.beforeCollision(*lat);
+    lat->advance(1);
+    ibm.afterStep(*lat);
+  }
+  std::map<std::string, double> d;
+  ibm.diagnostics(*lat, d);
+  for (const char* k : {"disc.fx", "disc.fy", "disc.torque", "disc.heat_rate", "disc.nusselt",
+                        "disc.surface_temperature", "disc.gradient_prescribed", "disc.gradient_achieved"})
+    EXPECT_TRUE(d.count(k)) << k;
+  // Neumann line source (Sec. 3.5 step 5): the heat given per step is the prescribed flux
+  // times the perimeter, exactly.
+  EXPECT_NEAR(ibm.bodyDiagnostics(0).heat_rate, 0.01 * M_PI * 16, 1e-9);
+  Snapshot snap;
+  ibm.fillSnapshot(snap);
+  ASSERT_EQ(snap.particles.size(), 1u);
+  EXPECT_DOUBLE_EQ(snap.particles[0].radius, 8.0);
+  const auto dir = std::filesystem::temp_directory_path() / "thermosed_ibm_test";
+  ibm.writeFinalOutputs(*lat, dir.string());
+  std::ifstream f(dir / "disc_surface.csv");
+  ASSERT_TRUE(f.good());
+  int lines = 0;
+  for (std::string line; std::getline(f, line);) ++lines;
+  EXPECT_EQ(lines, 2 + static_cast<int>(std::ceil(M_PI * 16)));
+  // A scene without bodies asks for no fields.
+  LatticeConfig bare;
+  ImmersedBodies none({}, bare);
+  none.requireFields(bare);
+  EXPECT_FALSE(bare.external_force_field);
+}
+
+TEST(IbmCaseTable, ParsesBodyTablesStrictly) {
+  const std::string base = R"(
+[case]
+name = "t"
+[domain]
+nx = 100
+ny = 50
+[fluid]
+units = "lattice"
+tau = 0.8
+[heat]
+tau = 0.8
+)";
+  CaseSpec spec = parseCaseText(base + R"(
+[[body]]
+name = "cyl"
+position = [30.0, 25.0]
+diameter = 16
+thermal = "neumann"
+heat_flux = 0.002
+kernel = "peskin4"
+forcing_iterations = 3
+[[body]]
+position = [70, 25]
+diameter = 8
+)",
+                                "test.toml");
+  const BodyList* list = spec.extensions.find<BodyList>();
+  ASSERT_NE(list, nullptr);
+  ASSERT_EQ(list->bodies.size(), 2u);
+  EXPECT_EQ(list->bodies[0].name, "cyl");
+  EXPECT_EQ(list->bodies[0].kernel, DeltaKernel::Peskin4);
+  EXPECT_EQ(list->bodies[0].thermal, ThermalCondition::Neumann);
+  EXPECT_DOUBLE_EQ(list->bodies[0].heat_flux, 0.002);
+  EXPECT_EQ(list->bodies[0].forcing_iterations, 3);
+  EXPECT_DOUBLE_EQ(list->bodies[0].probeOffset(), 4.0);  // 2 x the Peskin half-width
+  EXPECT_EQ(list->bodies[1].name, "body1");
+  EXPECT_DOUBLE_EQ(list->bodies[1].diameter, 8.0);
+  EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\ndiameter = 12\nradius = 3\n", "t.toml"), CaseError);
+  EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\n", "t.toml"), CaseError);
+  EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\ndiameter = 12\nthermal = \"neumann\"\n"
+                                    "probe_offset = 4\n", "t.toml"), CaseError);  // probes leave the body
+  EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\ndiameter = 12\nkernel = \"gauss\"\n", "t.toml"),
+               CaseError);
+}
