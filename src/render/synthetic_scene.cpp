@@ -16,7 +16,7 @@ Snapshot syntheticSnapshot(int nx, int ny, int particles, int trail, double phas
   s.nx = nx;
   s.ny = ny;
   s.thermal = true;
-  s.temperature_unit = "K";
+  s.temperature_unit.push_back('K');  // not = "K": GCC 12 -O3 reports a false -Wrestrict
   const size_t n = static_cast<size_t>(nx) * ny;
   s.density.assign(n, 1.0);
   s.ux.resize(n);

@@ -155,6 +155,28 @@ TEST(ScenePipeline, FieldColoursAndParticlesLandWhereExpected) {
   EXPECT_NEAR(run, 8 * pixels_per_node - 4, 3.0);
 }
 
+TEST(ScenePipeline, TrajectoriesAreDrawnAsLines) {
+  OffscreenContext ctx(320, 240);
+  SceneOptions o;
+  o.particle_color = "fixed";
+  o.interpolate = false;
+  ScenePipeline scene(ctx.window(), o);
+  Snapshot s = halfAndHalf();
+  s.trajectories.resize(s.particles.size());
+  for (int k = 0; k <= 12; ++k) s.trajectories[0].emplace_back(k, 36.0);  // ends at particle 0's centre
+  scene.update(s);
+  ctx.render();
+  auto brightest = [&](double x, double y) {
+    const auto p = scene.latticeToPixel(0, x, y);
+    int best = 0;
+    for (int dy = -1; dy <= 1; ++dy) best = std::max(best, pixel(ctx, p[0], p[1] + dy)[0]);
+    return best;
+  };
+  // Half way along, the fading trail is about half opaque white over the near-black cold side.
+  EXPECT_GT(brightest(6, 36), 60);
+  EXPECT_LT(brightest(6, 30), 10);  // no trail there
+}
+
 TEST(ScenePipeline, TwoViewsSideBySideWithDivergingVorticity) {
   OffscreenContext ctx(480, 200);
   SceneOptions o;
