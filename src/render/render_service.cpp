@@ -141,7 +141,9 @@ RenderStats RenderService::stats() const {
       s.mean_update_ms = total_update_ms_ / s.rendered;
     }
   }
-  s.dropped = buffer_.stats().dropped;
+  const auto b = buffer_.stats();
+  s.dropped = b.dropped;
+  s.simulation_wait_s = b.producer_wait_s;
   if (writer_) {
     const auto w = writer_->stats();
     s.written = w.frames;

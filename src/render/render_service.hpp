@@ -37,6 +37,7 @@ struct RenderStats {
   double mean_ms_per_frame = 0;  // render thread: scene update + draw + read-back
   double mean_update_ms = 0;     // of which building arrays and colours on the CPU
   double mean_encode_ms = 0;     // writer thread: PNG compression + pipe to ffmpeg
+  double simulation_wait_s = 0;  // time publish() held the simulation back (every-frame mode)
   std::string gl;             // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe ..."
   std::string error;          // first failure of the render or writer thread; empty if none
 };

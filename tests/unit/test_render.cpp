@@ -368,6 +368,7 @@ TEST(RenderService, MovieThroughFfmpeg) {
     }
     service.finish();
     EXPECT_EQ(service.stats().written, 6);
+    EXPECT_GE(service.stats().simulation_wait_s, 0.0);
     EXPECT_TRUE(service.stats().error.empty()) << service.stats().error;
   }
   ASSERT_TRUE(fs::exists(movie));
