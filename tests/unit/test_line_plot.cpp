@@ -2,6 +2,8 @@
 // as red pixels whose image rows fall as their columns grow (y up is row down).
 #include <gtest/gtest.h>
 
+#ifdef THERMOSED_WITH_RENDER
+
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
@@ -59,3 +61,5 @@ TEST(LinePlot, DrawsARisingLineWhereItShould) {
   EXPECT_GT(slope, 0.3);  // the plot area is wider than tall, so the slope is below 1
   if (!std::getenv("THERMOSED_KEEP_TEST_OUTPUT")) std::filesystem::remove(path);
 }
+
+#endif  // THERMOSED_WITH_RENDER
