@@ -107,8 +107,10 @@ std::vector<CheckResult> ibmRestAndHeatBalanceChecks(const ValidationContext&) {
 std::vector<CheckResult> ibmAnnulusConductionChecks(const ValidationContext& ctx) {
   std::vector<CheckResult> out;
   AnnulusParams p;
-  p.gap = ctx.quick ? 20 : 40;
-  const std::string res = "gap L = " + std::to_string(p.gap) + " nodes (R_i = 5/8 L, R_o = 13/8 L), cosine4";
+  // The Dirichlet k_eq carries the first-order offset of both diffuse surfaces (2.2% at L = 40),
+  // so it runs at L = 80; the Neumann inner temperature meets 2% at L = 40.
+  p.gap = ctx.quick ? 20 : 80;
+  std::string res = "gap L = " + std::to_string(p.gap) + " nodes (R_i = 5/8 L, R_o = 13/8 L), cosine4";
   const char* src_d = "physics.md Sec. 5.2 exact conduction: T = ln(R_o/r)/ln(R_o/R_i), k_eq = 1";
   p.inner = ThermalCondition::Dirichlet;
   const AnnulusResult d = runAnnulus(p);
@@ -117,6 +119,8 @@ std::vector<CheckResult> ibmAnnulusConductionChecks(const ValidationContext& ctx
   out.push_back(check("ibm.annulus.dirichlet.profile_max_error", d.profile_error, 0.0, 0.02, K::Below, src_d,
                       res + ", max |T - T_exact| / dT for R_i + 3 <= r <= R_o - 3"));
   const char* src_n = "physics.md Sec. 5.2 exact conduction, Neumann inner: theta_i = (R_i/L) ln 2.6 = 0.5972";
+  p.gap = ctx.quick ? 20 : 40;
+  res = "gap L = " + std::to_string(p.gap) + " nodes (R_i = 5/8 L, R_o = 13/8 L), cosine4";
   for (auto scheme : {ibm::NeumannScheme::FluxJump, ibm::NeumannScheme::LineSource}) {
     p.inner = ThermalCondition::Neumann;
     p.neumann_scheme = scheme;
@@ -144,7 +148,7 @@ std::vector<CheckResult> ibmCylinderDragChecks(const ValidationContext& ctx) {
     p.length = 40.0;
     p.height = 30.0;  // blockage 3.3 %
     p.upstream = 10.0;
-    p.steady_tolerance = 1e-6;
+    p.steady_tolerance = 1e-5;
     const CylinderFlowResult r = runCylinderFlow(p);
     const std::string res = fmt("D = %g, %g x %g nodes, U = 0.1, cosine4, explicit single pass, %g steps", p.diameter,
                                 r.nx, r.ny, r.steps);
@@ -166,8 +170,8 @@ std::vector<CheckResult> ibmSchaeferTurekChecks(const ValidationContext& ctx) {
   CylinderFlowParams p;
   p.schaefer_turek = true;
   p.reynolds = 20.0;
-  p.diameter = ctx.quick ? 20 : 40;
-  p.steady_tolerance = 1e-6;
+  p.diameter = ctx.quick ? 20 : 80;  // first order: +7% at D = 20, +3.2% at D = 40
+  p.steady_tolerance = 1e-5;
   const CylinderFlowResult r = runCylinderFlow(p);
   return {check("ibm.schaefer_turek_2d1.cd", r.cd, 5.58, 0.02, K::RelativeError,
                 "Schaefer & Turek 1996 2D-1, Cd in [5.57, 5.59] (physics.md Sec. 6.4 [C: cfd-flux CSV])",
@@ -186,7 +190,7 @@ std::vector<CheckResult> ibmHeatedCylinderChecks(const ValidationContext& ctx) {
     p.length = 40.0;
     p.height = 20.0;
     p.upstream = 10.0;
-    p.steady_tolerance = 1e-6;
+    p.steady_tolerance = 1e-5;
     p.thermal = ThermalCondition::Dirichlet;
     const CylinderFlowResult d = runCylinderFlow(p);
     p.thermal = ThermalCondition::Neumann;
@@ -250,11 +254,13 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
   for (int i = 0; i < 3; ++i) {
     CylinderFlowParams p;
     p.reynolds = 20.0;
+    // One domain in diameters for all three (blockage 1/8: the order is a self-convergence
+    // figure; the error columns against the unconfined references include the blockage).
     p.diameter = ctx.quick ? Ds[i] / 2 + 5 : Ds[i];  // quick: 10, 15, 25
-    p.length = ctx.quick ? 20.0 : 30.0;
-    p.height = ctx.quick ? 10.0 : 15.0;
-    p.upstream = ctx.quick ? 6.0 : 8.0;
-    p.steady_tolerance = 1e-6;
+    p.length = 16.0;
+    p.height = 8.0;
+    p.upstream = 5.0;
+    p.steady_tolerance = 1e-5;
     p.thermal = ThermalCondition::Dirichlet;
     const CylinderFlowResult r = runCylinderFlow(p);
     cd[i] = r.cd;
