@@ -1,4 +1,5 @@
 #include "validation/check.hpp"
+#include "validation/ibm_checks.hpp"
 #include "validation/lbm_checks.hpp"
 
 namespace thermosed {
@@ -12,6 +13,7 @@ std::vector<CheckGroup> allCheckGroups() {
       {"natural-convection", "differentially heated cavity, Ra = 1e3, 1e4, 1e5 (de Vahl Davis 1983)",
        naturalConvectionChecks},
   };
+  for (CheckGroup& g : ibmCheckGroups()) groups.push_back(std::move(g));  // issue #3, src/validation/ibm_checks.cpp
   return groups;
 }
 
