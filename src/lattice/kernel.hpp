@@ -52,7 +52,7 @@ void collideStream(Real* __restrict f, Real* __restrict g, const double* __restr
 
   // Small lattices stay on one thread: fork/join would cost more than the work.
   const bool threaded = static_cast<long>(p.nx) * p.ny >= 32768;
-#pragma omp parallel for schedule(static) if (threaded)
+#pragma omp parallel for schedule(dynamic, 4) if (threaded)
   for (int y = 1 + p.y_begin; y <= (p.y_end > 0 ? p.y_end : p.ny); ++y) {
     const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y) * S;
     const R* fin[9];

@@ -32,9 +32,11 @@ std::shared_ptr<Snapshot> Simulation::snapshot(const SnapshotRequest& request) c
   snap->nx = lattice_->nx();
   snap->ny = lattice_->ny();
   snap->thermal = lattice_->config().thermal;
+  // One pass over the lattice serves both the requested fields and the diagnostics.
+  MacroFields m;
+  lattice_->computeMoments(m, request.vorticity);
+  snap->diagnostics = diagnosticsFrom(m);
   if (request.any_field()) {
-    MacroFields m;
-    lattice_->computeMoments(m, request.vorticity);
     if (request.density) snap->density = std::move(m.density);
     if (request.velocity) {
       snap->ux = std::move(m.ux);
@@ -56,14 +58,17 @@ std::shared_ptr<Snapshot> Simulation::snapshot(const SnapshotRequest& request) c
       snap->trajectories = trajectories_;
     }
   }
-  snap->diagnostics = diagnostics();
   return snap;
 }
 
 std::map<std::string, double> Simulation::diagnostics() const {
-  std::map<std::string, double> out;
   MacroFields m;
   lattice_->computeMoments(m);
+  return diagnosticsFrom(m);
+}
+
+std::map<std::string, double> Simulation::diagnosticsFrom(const MacroFields& m) const {
+  std::map<std::string, double> out;
   DiagnosticScales scales;
   scales.length = setup_.length_scale;
   scales.temperature_difference = spec_.heat.temperature_difference;

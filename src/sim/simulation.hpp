@@ -44,6 +44,8 @@ class Simulation {
   const std::vector<std::unique_ptr<SimulationModule>>& modules() const { return modules_; }
 
  private:
+  std::map<std::string, double> diagnosticsFrom(const MacroFields& m) const;
+
   CaseSpec spec_;
   LatticeSetup setup_;
   std::vector<std::unique_ptr<SimulationModule>> modules_;
