@@ -12,11 +12,21 @@ void parseBody(TableReader& t, CaseSpec& spec) {
   BodyList& list = spec.extensions.get<BodyList>();
   BodySpec b;
   b.name = "body" + std::to_string(list.bodies.size());
-  t.require("position");
-  t.require("diameter");
   t.read("name", b.name);
-  t.read("position", b.position);
-  t.readPositive("diameter", b.diameter);
+  Eigen::Vector2d frac;
+  const bool by_fraction = t.read("position_fraction", frac);
+  if (by_fraction) {
+    t.forbid("position", "position_fraction gives the centre already");
+    b.position = {frac.x() * (spec.nx - 1), frac.y() * (spec.ny - 1)};
+  } else {
+    t.require("position");
+    t.read("position", b.position);
+  }
+  // Default diameter: fluid.length_scale when the case gives it (the body sets the scale).
+  if (!t.readPositive("diameter", b.diameter)) {
+    if (!spec.origins.count("fluid.length_scale")) t.require("diameter");
+    b.diameter = spec.fluid.length_scale;
+  }
   t.read("velocity", b.velocity);
   t.read("angular_velocity", b.angular_velocity);
   t.read("fluid_inside", b.fluid_inside);
@@ -31,6 +41,11 @@ void parseBody(TableReader& t, CaseSpec& spec) {
               {"neumann", ThermalCondition::Neumann}});
   t.read("temperature", b.temperature);
   t.read("heat_flux", b.heat_flux);
+  double qd = 0.0;
+  if (t.read("heat_flux_dimensionless", qd)) {
+    t.forbid("heat_flux", "heat_flux_dimensionless sets the flux");
+    b.heat_flux_dimensionless = qd;
+  }
   t.readEnum("neumann_scheme", b.neumann_scheme,
              {{"flux-jump", NeumannScheme::FluxJump}, {"line-source", NeumannScheme::LineSource}});
   t.readPositive("probe_spacing", b.probe_spacing);
@@ -74,6 +89,7 @@ void bodiesToJson(const CaseSpec& spec, Json& out) {
     j["thermal"] = thermalConditionName(b.thermal);
     j["temperature"] = b.temperature;
     j["heat_flux"] = b.heat_flux;
+    if (b.heat_flux_dimensionless) j["heat_flux_dimensionless"] = *b.heat_flux_dimensionless;
     j["neumann_scheme"] = b.neumann_scheme == NeumannScheme::FluxJump ? "flux-jump" : "line-source";
     j["probe_spacing"] = b.probe_spacing;
     j["probe_offset"] = b.probeOffset();

@@ -2,8 +2,9 @@
 // One immersed circular body as declared in a case file ([[body]] table), lattice units.
 // Keys (all optional except position and diameter):
 //   name = "cylinder"             label used in diagnostics ("<name>.cd", ...); default "body<i>"
-//   position = [x, y]             centre [nodes; node (i, j) sits at (i, j)]
-//   diameter = 40.0               [nodes]
+//   position = [x, y]             centre [nodes; node (i, j) sits at (i, j)], or
+//   position_fraction = [fx, fy]  centre as fractions of the node range: x = fx (nx - 1), y = fy (ny - 1)
+//   diameter = 40.0               [nodes]; default: fluid.length_scale (the body sets the scale)
 //   velocity = [ux, uy]           prescribed translation [lattice]; default at rest
 //   angular_velocity = 0.0        prescribed rotation [rad per step], counter-clockwise
 //   fluid_inside = false          true: the fluid is inside the circle (a container, e.g. the
@@ -16,6 +17,8 @@
 //   temperature = 1.0             Dirichlet surface temperature T_w
 //   heat_flux = 0.0               Neumann flux q leaving the body per unit surface [lattice T dx/dt],
 //                                 with rho c_p = 1: dT/dn|fluid = -q / alpha (physics.md Sec. 3.5)
+//   heat_flux_dimensionless = 1.0 the same as q D / (k dT_ref) with dT_ref = 1, i.e. q = value alpha / D
+//                                 (resolution-independent; replaces heat_flux when given)
 //   neumann_scheme = "flux-jump"  "flux-jump" (Sec. 3.5 steps 1-4) | "line-source" (step 5)
 //   probe_spacing = 1.0           h_p of the Neumann probes [lattice spacings]
 //   probe_offset = -1             a: the probes sit at X_l +- (a + k h_p) n_l, k = 0, 1, 2; -1 = the
@@ -32,6 +35,7 @@
 //                                 fluid inside the body (Sec. 3.6(b)); auto = on when it moves
 #include <Eigen/Core>
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +63,7 @@ struct BodySpec {
   ThermalCondition thermal = ThermalCondition::None;
   double temperature = 1.0;
   double heat_flux = 0.0;
+  std::optional<double> heat_flux_dimensionless;  // q = value * alpha / D, set at module construction
   NeumannScheme neumann_scheme = NeumannScheme::FluxJump;
   double probe_spacing = 1.0;
   double probe_offset = -1.0;  // < 0: 2 supportRadius(kernel), reduced to fit inside small bodies

@@ -34,7 +34,7 @@ BodySpec bodySpecFromToml(const toml::table& t, int index) {
   static const std::set<std::string> known{
       "name", "position", "diameter", "velocity", "angular_velocity", "fluid_inside", "kernel", "marker_spacing",
       "forcing_iterations", "forcing_tolerance", "thermal", "temperature", "heat_flux", "neumann_scheme",
-      "probe_spacing", "probe_offset", "thermal_iterations", "thermal_tolerance", "reference_velocity", "reference_temperature",
+      "probe_spacing", "probe_offset", "heat_flux_dimensionless", "thermal_iterations", "thermal_tolerance", "reference_velocity", "reference_temperature",
       "internal_fluid"};
   for (const auto& [k, v] : t) {
     (void)v;

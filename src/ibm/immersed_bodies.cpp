@@ -53,6 +53,8 @@ ImmersedBodies::ImmersedBodies(std::vector<BodySpec> bodies, const LatticeConfig
     Body b;
     b.spec = std::move(bodies[i]);
     if (b.spec.name.empty()) b.spec.name = "body" + std::to_string(i);
+    if (b.spec.heat_flux_dimensionless)
+      b.spec.heat_flux = *b.spec.heat_flux_dimensionless * (config.tau_g - 0.5) / 3.0 / b.spec.diameter;  // q = k/D
     if (b.spec.reference_velocity == 0.0) {
       // Default U_inf for Cd and Cl: the inlet's velocity (the mean, 2/3 of the peak, if parabolic).
       for (Side side : kAllSides) {
