@@ -35,13 +35,19 @@ struct BodyDiagnostics {
   Eigen::Vector2d force = Eigen::Vector2d::Zero();     // hydrodynamic: force_ib + d/dt internal momentum
   double torque_ib = 0.0, torque = 0.0;                // about the centre, counter-clockwise
   double cd = 0.0, cl = 0.0;                           // F / (rho U^2 D / 2), drag along +x, lift along +y
-  double heat_rate = 0.0;          // heat given to the fluid per step, sum S_l dV_l [T dx^2/dt], rho c_p = 1
+  // Heat given to the fluid per step, sum S_l dV_l [T dx^2/dt], rho c_p = 1; positive when the
+  // body heats the fluid (physics.md Sec. 3.4 writes Q_tot = -rho c_p sum S dV with "positive =
+  // leaving the particle": with S > 0 heating the fluid the sign there is reversed).
+  double heat_rate = 0.0;
   double surface_heat_rate = 0.0;  // heat_rate minus d/dt of the internal heat content (when tracked)
   double nusselt = 0.0;            // surface mean of the local Nusselt number
   double nusselt_mean_temperature = 0.0;  // Neumann: q D / (k (mean T_w - T_inf)); Dirichlet: = nusselt
-  double surface_temperature = 0.0;       // mean of I[T] over the markers after the correction
+  // Mean surface temperature: Dirichlet, I[T] at the markers after the correction; Neumann,
+  // T_w extrapolated from the fluid-side probes (Sec. 3.5 step 6), since I[T] at the marker
+  // averages across the smeared interface and reads low.
+  double surface_temperature = 0.0;
   double gradient_prescribed = 0.0;       // Neumann: -q / alpha
-  double gradient_achieved = 0.0;         // Neumann: mean fluid-side dT/dn (physics.md Sec. 3.5 step 4)
+  double gradient_achieved = 0.0;         // Neumann: mean fluid-side dT/dn from the probes (Sec. 3.5 step 4)
   double gradient_error_max = 0.0;        // Neumann: max |achieved - prescribed| over the markers
   double hottest_angle_deg = 0.0;         // polar angle of the hottest marker
   double velocity_slip_max = 0.0;         // max |U_l - I[u]| after the forcing
@@ -56,9 +62,9 @@ struct SurfacePoint {
   Eigen::Vector2d force_density;  // F_l on the fluid
   double heat_flux = 0.0;         // heat into the fluid per unit length, S_l dV_l / ds
   double temperature = 0.0;       // I[T] at the marker after the correction
-  double temperature_extrapolated = 0.0;  // Neumann: 2 T(+h) - T(+2h)
+  double temperature_extrapolated = 0.0;  // Neumann: quadratic extrapolation of the fluid-side probes
   double gradient = 0.0;          // Neumann: achieved fluid-side dT/dn
-  double nusselt = 0.0;
+  double nusselt = 0.0;  // q_l D / (k (T_w - T_inf)); Neumann with the extrapolated T_w
 };
 
 class ImmersedBodies final : public SimulationModule {

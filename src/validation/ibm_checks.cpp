@@ -8,6 +8,9 @@
 
 #include "ibm/delta_kernel.hpp"
 #include "validation/ibm_scenarios.hpp"
+#ifdef THERMOSED_WITH_RENDER
+#include "render/line_plot.hpp"
+#endif
 
 namespace thermosed {
 
@@ -229,8 +232,9 @@ std::vector<CheckResult> ibmKuehnGoldsteinChecks(const ValidationContext& ctx) {
     const std::string tag = fmt("ibm.kuehn_goldstein.ra%.0e", Ras[i]);
     CheckResult c = check(tag + ".keq_inner", d.keq_inner, keq_i[i], 0.03, K::RelativeError,
                           "Kuehn & Goldstein 1976 table as reproduced by Shi, Zhao & Guo 2006 [R] (physics.md Sec. 5.2)",
-                          fmt("gap L = %g, Pr = 0.706, U_b = 0.05, cosine4; outer-ring k_eq %.4f; %g steps", p.gap,
-                              d.keq_outer, d.steps));
+                          fmt("gap L = %g, Pr = 0.706, U_b = 0.05, cosine4; outer-ring k_eq %.4f; %g steps; the "
+                              "conduction limit at this gap gives k_eq = 1.0215 (diffuse-interface offset, first order)",
+                              p.gap, d.keq_outer, d.steps));
     disputeIfMissed(c, "reference is a reconstruction [R]; the conduction limit of the same set-up is checked exactly "
                        "in ibm-annulus-conduction");
     out.push_back(c);
@@ -282,8 +286,37 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
         << nu[i] / nu_ref - 1.0 << ',' << steps[i] << '\n';
     f << "# observed order (Richardson): cd " << p_cd << ", nusselt " << p_nu << "\n";
   }
+  std::string plot_note = "; no PNG (built without the render side)";
+#ifdef THERMOSED_WITH_RENDER
+  if (!ctx.out_dir.empty()) {
+    try {
+      PlotSpec plot;
+      plot.title = "Heated cylinder Re = 20: change between resolutions (self-convergence)";
+      plot.x_label = "D [nodes]";
+      plot.y_label = "|f(D) - f(2D)| / f(2D)";
+      plot.log_x = plot.log_y = true;
+      PlotSeries a, b;
+      a.label = "Cd";
+      b.label = "Nu";
+      b.rgb[0] = 214, b.rgb[1] = 39, b.rgb[2] = 40;
+      for (int i = 0; i < 2; ++i) {
+        const double D = ctx.quick ? Ds[i] / 2 + 5 : Ds[i];
+        a.x.push_back(D);
+        a.y.push_back(std::fabs(cd[i] - cd[i + 1]) / cd[i + 1]);
+        b.x.push_back(D);
+        b.y.push_back(std::fabs(nu[i] - nu[i + 1]) / nu[i + 1]);
+      }
+      plot.series = {a, b};
+      writeLinePlot(plot, std::filesystem::path(ctx.out_dir) / "ibm_convergence.png");
+      plot_note = "; PNG ibm_convergence.png";
+    } catch (const std::exception& e) {
+      plot_note = std::string("; no PNG: ") + e.what();
+    }
+  }
+#endif
   const std::string note = fmt("Cd %.4f, %.4f, %.4f; ", cd[0], cd[1], cd[2]) +
-                           fmt("Nu %.4f, %.4f, %.4f at D = 10, 20, 40; CSV ibm_convergence.csv", nu[0], nu[1], nu[2]);
+                           fmt("Nu %.4f, %.4f, %.4f at D = 10, 20, 40; CSV ibm_convergence.csv", nu[0], nu[1], nu[2]) +
+                           plot_note;
   const char* src = "physics.md Sec. 6.1 [R]: a diffuse-interface IBM converges at first order (order 1 +- 0.5) [D]";
   out.push_back(check("ibm.convergence.re20.cd_order", p_cd, 1.0, 0.5, K::Within, src, note));
   out.push_back(check("ibm.convergence.re20.nusselt_order", p_nu, 1.0, 0.5, K::Within, src, note));
