@@ -213,6 +213,15 @@ diameter = 8
   EXPECT_EQ(list->bodies[1].name, "body1");
   EXPECT_DOUBLE_EQ(list->bodies[1].diameter, 8.0);
   EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\ndiameter = 12\nradius = 3\n", "t.toml"), CaseError);
+  // Resolution-independent forms: centre as a fraction of the domain, diameter = fluid.length_scale.
+  CaseSpec frac = parseCaseText(base + "[[body]]\nposition_fraction = [0.25, 0.5]\nheat_flux_dimensionless = 1.0\n"
+                                       "thermal = \"neumann\"\n",
+                                "t.toml", {"fluid.length_scale=20"});
+  const BodySpec& fb = frac.extensions.find<BodyList>()->bodies.at(0);
+  EXPECT_DOUBLE_EQ(fb.position.x(), 0.25 * 99);
+  EXPECT_DOUBLE_EQ(fb.position.y(), 0.5 * 49);
+  EXPECT_DOUBLE_EQ(fb.diameter, 20.0);
+  ASSERT_TRUE(fb.heat_flux_dimensionless.has_value());
   EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\n", "t.toml"), CaseError);
   EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\ndiameter = 12\nthermal = \"neumann\"\n"
                                     "probe_offset = 4\n", "t.toml"), CaseError);  // probes leave the body
