@@ -253,38 +253,54 @@ std::vector<CheckResult> ibmKuehnGoldsteinChecks(const ValidationContext& ctx) {
 std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
   std::vector<CheckResult> out;
   const int Ds[3] = {10, 20, 40};
-  double cd[3], nu[3];
-  long steps[3];
-  for (int i = 0; i < 3; ++i) {
-    CylinderFlowParams p;
-    p.reynolds = 20.0;
-    // One domain in diameters for all three (blockage 1/8: the order is a self-convergence
-    // figure; the error columns against the unconfined references include the blockage).
-    p.diameter = ctx.quick ? Ds[i] / 2 + 5 : Ds[i];  // quick: 10, 15, 25
-    p.length = 16.0;
-    p.height = 8.0;
-    p.upstream = 5.0;
-    p.steady_tolerance = 1e-5;
-    p.thermal = ThermalCondition::Dirichlet;
-    const CylinderFlowResult r = runCylinderFlow(p);
-    cd[i] = r.cd;
-    nu[i] = r.nusselt;
-    steps[i] = r.steps;
+  auto diameter = [&](int i) { return ctx.quick ? Ds[i] / 2 + 5 : Ds[i]; };  // quick: 10, 15, 25
+  // Two series: the explicit single pass (ZH16), and 5 multi-direct-forcing and 5 thermal
+  // iterations. At a fixed lattice velocity the explicit pass leaves a slip proportional to
+  // nu and alpha (which grow with D at fixed Re), so only the iterated series can show the
+  // first order of the diffuse interface itself.
+  struct Series {
+    const char* tag;
+    int iterations;
+    double cd[3], nu[3];
+    long steps[3];
+    double p_cd, p_nu;
+  } series[2] = {{"explicit", 1, {}, {}, {}, 0, 0}, {"iterated5", 5, {}, {}, {}, 0, 0}};
+  for (Series& s : series) {
+    for (int i = 0; i < 3; ++i) {
+      CylinderFlowParams p;
+      p.reynolds = 20.0;
+      // One domain in diameters for all three (blockage 1/8: the order is a self-convergence
+      // figure; the error columns against the unconfined references include the blockage).
+      p.diameter = diameter(i);
+      p.length = 16.0;
+      p.height = 8.0;
+      p.upstream = 5.0;
+      p.steady_tolerance = 1e-5;
+      p.thermal = ThermalCondition::Dirichlet;
+      p.forcing_iterations = s.iterations;
+      p.thermal_iterations = s.iterations;
+      const CylinderFlowResult r = runCylinderFlow(p);
+      s.cd[i] = r.cd;
+      s.nu[i] = r.nusselt;
+      s.steps[i] = r.steps;
+    }
+    // Observed order from three resolutions with ratio 2 (Richardson): p = log2(|f1 - f2| / |f2 - f3|).
+    s.p_cd = std::log2(std::fabs(s.cd[0] - s.cd[1]) / std::fabs(s.cd[1] - s.cd[2]));
+    s.p_nu = std::log2(std::fabs(s.nu[0] - s.nu[1]) / std::fabs(s.nu[1] - s.nu[2]));
   }
   const double cd_ref = 2.045, nu_ref = 2.4653;
-  // Observed order from three resolutions with ratio 2 (Richardson): p = log2(|f1 - f2| / |f2 - f3|).
-  const double p_cd = std::log2(std::fabs(cd[0] - cd[1]) / std::fabs(cd[1] - cd[2]));
-  const double p_nu = std::log2(std::fabs(nu[0] - nu[1]) / std::fabs(nu[1] - nu[2]));
   if (!ctx.out_dir.empty()) {
     std::filesystem::create_directories(ctx.out_dir);
     std::ofstream f(std::filesystem::path(ctx.out_dir) / "ibm_convergence.csv");
-    f << "# heated cylinder Re = 20, Pr = 0.7, Dirichlet, cosine4 single pass; references Cd 2.045 (Dennis & Chang), "
-         "Nu 2.4653 (Bharti [R])\n";
-    f << "diameter,cd,cd_error,nusselt,nusselt_error,steps\n";
-    for (int i = 0; i < 3; ++i)
-      f << (ctx.quick ? Ds[i] / 2 + 5 : Ds[i]) << ',' << cd[i] << ',' << cd[i] / cd_ref - 1.0 << ',' << nu[i] << ','
-        << nu[i] / nu_ref - 1.0 << ',' << steps[i] << '\n';
-    f << "# observed order (Richardson): cd " << p_cd << ", nusselt " << p_nu << "\n";
+    f << "# heated cylinder Re = 20, Pr = 0.7, Dirichlet, cosine4, domain 16 D x 8 D, U = 0.1; references Cd 2.045 "
+         "(Dennis & Chang, unconfined), Nu 2.4653 (Bharti [R], unconfined)\n";
+    f << "series,diameter,cd,cd_error,nusselt,nusselt_error,steps\n";
+    for (const Series& s : series)
+      for (int i = 0; i < 3; ++i)
+        f << s.tag << ',' << diameter(i) << ',' << s.cd[i] << ',' << s.cd[i] / cd_ref - 1.0 << ',' << s.nu[i] << ','
+          << s.nu[i] / nu_ref - 1.0 << ',' << s.steps[i] << '\n';
+    for (const Series& s : series)
+      f << "# observed order (Richardson), " << s.tag << ": cd " << s.p_cd << ", nusselt " << s.p_nu << "\n";
   }
   std::string plot_note = "; no PNG (built without the render side)";
 #ifdef THERMOSED_WITH_RENDER
@@ -295,18 +311,21 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
       plot.x_label = "D [nodes]";
       plot.y_label = "|f(D) - f(2D)| / f(2D)";
       plot.log_x = plot.log_y = true;
-      PlotSeries a, b;
-      a.label = "Cd";
-      b.label = "Nu";
-      b.rgb[0] = 214, b.rgb[1] = 39, b.rgb[2] = 40;
-      for (int i = 0; i < 2; ++i) {
-        const double D = ctx.quick ? Ds[i] / 2 + 5 : Ds[i];
-        a.x.push_back(D);
-        a.y.push_back(std::fabs(cd[i] - cd[i + 1]) / cd[i + 1]);
-        b.x.push_back(D);
-        b.y.push_back(std::fabs(nu[i] - nu[i + 1]) / nu[i + 1]);
+      const unsigned char colours[4][3] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189}};
+      int c = 0;
+      for (const Series& s : series) {
+        for (int q = 0; q < 2; ++q, ++c) {
+          PlotSeries ps;
+          ps.label = std::string(q == 0 ? "Cd " : "Nu ") + s.tag;
+          for (int k = 0; k < 3; ++k) ps.rgb[k] = colours[c][k];
+          for (int i = 0; i < 2; ++i) {
+            const double* f = q == 0 ? s.cd : s.nu;
+            ps.x.push_back(diameter(i));
+            ps.y.push_back(std::fabs(f[i] - f[i + 1]) / f[i + 1]);
+          }
+          plot.series.push_back(ps);
+        }
       }
-      plot.series = {a, b};
       writeLinePlot(plot, std::filesystem::path(ctx.out_dir) / "ibm_convergence.png");
       plot_note = "; PNG ibm_convergence.png";
     } catch (const std::exception& e) {
@@ -314,12 +333,18 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
     }
   }
 #endif
-  const std::string note = fmt("Cd %.4f, %.4f, %.4f; ", cd[0], cd[1], cd[2]) +
-                           fmt("Nu %.4f, %.4f, %.4f at D = 10, 20, 40; CSV ibm_convergence.csv", nu[0], nu[1], nu[2]) +
-                           plot_note;
   const char* src = "physics.md Sec. 6.1 [R]: a diffuse-interface IBM converges at first order (order 1 +- 0.5) [D]";
-  out.push_back(check("ibm.convergence.re20.cd_order", p_cd, 1.0, 0.5, K::Within, src, note));
-  out.push_back(check("ibm.convergence.re20.nusselt_order", p_nu, 1.0, 0.5, K::Within, src, note));
+  for (const Series& s : series) {
+    const std::string note = fmt("Cd %.4f, %.4f, %.4f; ", s.cd[0], s.cd[1], s.cd[2]) +
+                             fmt("Nu %.4f, %.4f, %.4f at D = %g, ", s.nu[0], s.nu[1], s.nu[2], diameter(0)) +
+                             fmt("%g, %g; CSV ibm_convergence.csv", diameter(1), diameter(2)) + plot_note;
+    const std::string n = std::string("ibm.convergence.re20.") + s.tag;
+    out.push_back(check(n + ".cd_order", s.p_cd, 1.0, 0.5, K::Within, src, note));
+    out.push_back(check(n + ".nusselt_order", s.p_nu, 1.0, 0.5, K::Within, src,
+                        note + (s.iterations == 1 ? "; explicit pass: temperature slip ~ alpha_lat, which grows with "
+                                                    "D at fixed U and Re, so Nu need not converge"
+                                                  : "")));
+  }
   return out;
 }
 
