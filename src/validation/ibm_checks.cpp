@@ -147,7 +147,7 @@ std::vector<CheckResult> ibmCylinderDragChecks(const ValidationContext& ctx) {
   for (double Re : {20.0, 40.0}) {
     CylinderFlowParams p;
     p.reynolds = Re;
-    p.diameter = ctx.quick ? 10 : 20;
+    p.diameter = ctx.quick ? 10 : 40;  // D = 20 gives Cd +8.9% (Re 20), +8.4% (Re 40)
     p.length = 40.0;
     p.height = 30.0;  // blockage 3.3 %
     p.upstream = 10.0;
