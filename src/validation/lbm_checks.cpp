@@ -32,15 +32,21 @@ std::pair<double, double> parabolicPeak(double ym, double y0, double yp) {
   return {y0 - 0.25 * (ym - yp) * s, s};
 }
 
-}  // namespace
-
-double poiseuilleError(int H, double tau, Collision collision) {
+// A channel H nodes high, periodic in x; 4 columns suffice for a profile that only varies in y.
+LatticeConfig channel(int H, double tau, Collision collision) {
   LatticeConfig cfg;
   cfg.nx = 4;
   cfg.ny = H;
   cfg.tau_f = tau;
   cfg.collision = collision;
   setPeriodicX(cfg);
+  return cfg;
+}
+
+}  // namespace
+
+double poiseuilleError(int H, double tau, Collision collision) {
+  LatticeConfig cfg = channel(H, tau, collision);
   const double nu = (tau - 0.5) / 3.0, umax = 0.01;
   const double G = 8.0 * nu * umax / (H * H);
   cfg.body_force = Eigen::Vector2d(G, 0.0);
@@ -69,12 +75,7 @@ double poiseuilleError(int H, double tau, Collision collision) {
 }
 
 double couetteError(int H, double tau, Collision collision) {
-  LatticeConfig cfg;
-  cfg.nx = 4;
-  cfg.ny = H;
-  cfg.tau_f = tau;
-  cfg.collision = collision;
-  setPeriodicX(cfg);
+  LatticeConfig cfg = channel(H, tau, collision);
   const double U = 0.05;
   cfg.boundaries.flowAt(Side::Top).velocity = Eigen::Vector2d(U, 0.0);
   auto lat = Lattice::create(cfg);
@@ -92,14 +93,11 @@ double couetteError(int H, double tau, Collision collision) {
 }
 
 double conductionError(int H, double tau_g, Collision collision) {
-  LatticeConfig cfg;
-  cfg.nx = 4;
-  cfg.ny = H;
+  LatticeConfig cfg = channel(H, 0.8, Collision::BGK);
   cfg.thermal = true;
   cfg.tau_g = tau_g;
   cfg.thermal_collision = collision;
   cfg.reference_temperature = 0.5;
-  setPeriodicX(cfg);
   cfg.boundaries.thermalAt(Side::Bottom) = {ThermalBoundaryKind::FixedTemperature, 1.0, 0.0};
   cfg.boundaries.thermalAt(Side::Top) = {ThermalBoundaryKind::FixedTemperature, 0.0, 0.0};
   auto lat = Lattice::create(cfg);

@@ -4,61 +4,30 @@
 
 #include <cmath>
 
-#include "lattice/lattice.hpp"
+#include "validation/lbm_checks.hpp"
 
 using namespace thermosed;
-
-namespace {
-
-double poiseuilleL2(int H, double tau, Collision c, Precision prec = Precision::Double, long steps = 0) {
-  LatticeConfig cfg;
-  cfg.nx = 4;
-  cfg.ny = H;
-  cfg.tau_f = tau;
-  cfg.collision = c;
-  cfg.precision = prec;
-  const double nu = (tau - 0.5) / 3.0;
-  const double umax = 0.02;
-  const double G = 8.0 * nu * umax / (H * H);
-  cfg.body_force = Eigen::Vector2d(G, 0.0);
-  cfg.boundaries.flowAt(Side::Left).kind = FlowBoundaryKind::Periodic;
-  cfg.boundaries.flowAt(Side::Right).kind = FlowBoundaryKind::Periodic;
-  auto lat = Lattice::create(cfg);
-  lat->initialize([](int, int) { return NodeMoments{}; });
-  if (steps == 0) steps = static_cast<long>(20.0 * H * H / nu);  // ~ several viscous times
-  lat->advance(static_cast<int>(steps));
-  MacroFields m;
-  lat->computeMoments(m);
-  double num = 0, den = 0;
-  for (int y = 0; y < H; ++y) {
-    const double yy = y + 0.5;
-    const double exact = G * yy * (H - yy) / (2.0 * nu);
-    const double e = m.ux[m.index(1, y)] - exact;
-    num += e * e;
-    den += exact * exact;
-  }
-  return std::sqrt(num / den);
-}
-
-}  // namespace
+using thermosed::validation::poiseuilleError;
 
 TEST(Poiseuille, BgkAtMagicTauBelow1e3) {
-  // He, Zou, Luo & Dembo 1997: BGK bounce-back is exact-ish at tau = 1/2 + sqrt(3/16).
-  EXPECT_LT(poiseuilleL2(32, 0.5 + std::sqrt(3.0 / 16.0), Collision::BGK), 1e-3);
+  // He, Zou, Luo & Dembo 1997: BGK bounce-back places the wall half-way at
+  // tau = 1/2 + sqrt(3/16); L2 relative error below 1e-3 at 32 nodes.
+  EXPECT_LT(poiseuilleError(32, 0.5 + std::sqrt(3.0 / 16.0), Collision::BGK), 1e-3);
 }
 
 TEST(Poiseuille, TrtMagicExactToRoundOff) {
-  // Ginzburg 2008: TRT with Lambda = 3/16 places the bounce-back wall exactly half-way.
-  EXPECT_LT(poiseuilleL2(32, 0.8, Collision::TRT), 1e-10);
+  // Ginzburg 2008: TRT with Lambda = 3/16 is exact for the parabola at any tau: below 1e-10.
+  EXPECT_LT(poiseuilleError(32, 0.8, Collision::TRT), 1e-10);
+  EXPECT_LT(poiseuilleError(32, 1.3, Collision::TRT), 1e-10);
 }
 
 TEST(Poiseuille, SecondOrderConvergence) {
-  const double tau = 0.8;
-  const double e16 = poiseuilleL2(16, tau, Collision::BGK), e32 = poiseuilleL2(32, tau, Collision::BGK),
-               e64 = poiseuilleL2(64, tau, Collision::BGK);
-  const double order1 = std::log2(e16 / e32), order2 = std::log2(e32 / e64);
-  EXPECT_GT(order1, 1.8);
-  EXPECT_LT(order1, 2.2);
-  EXPECT_GT(order2, 1.8);
-  EXPECT_LT(order2, 2.2);
+  // Observed order from 16/32/64 nodes at tau = 0.8 (BGK, where the wall slip is non-zero)
+  // between 1.8 and 2.2.
+  const double e16 = poiseuilleError(16, 0.8, Collision::BGK), e32 = poiseuilleError(32, 0.8, Collision::BGK),
+               e64 = poiseuilleError(64, 0.8, Collision::BGK);
+  for (double order : {std::log2(e16 / e32), std::log2(e32 / e64)}) {
+    EXPECT_GT(order, 1.8);
+    EXPECT_LT(order, 2.2);
+  }
 }
