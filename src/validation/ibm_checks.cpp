@@ -204,13 +204,20 @@ std::vector<CheckResult> ibmHeatedCylinderChecks(const ValidationContext& ctx) {
                           "Bharti, Chhabra & Eswaran 2007 [R] (physics.md Sec. 5.1)",
                           res + fmt("; Lange-Durst-Breuer 1998 correlation %.3f (error %.1f%%); Cd %.4f", ldb[i],
                                     100.0 * (d.nusselt / ldb[i] - 1.0), d.cd));
-    disputeIfMissed(c, "reference is a reconstruction [R]; see the convergence group for the resolution study");
+    // Not disputed when missed: Nu still falls by about 0.7% per doubling of D here (Re = 20:
+    // 2.5562 at D = 10, 2.5385 at D = 20), so a miss is the resolution's, not the reference's.
+    c.note += "; resolution-limited: Nu falls ~0.7% per doubling of D (ibm-convergence)";
     out.push_back(c);
-    out.push_back(check(tag + ".neumann_over_dirichlet", n.nusselt / d.nusselt, 1.175, 0.075, K::Within,
-                        "Bharti et al. 2007 abstract [C]: UHF above CWT, by up to 15-20%; issue #3 band 10-25%",
-                        res + fmt("; Nu_UHF %.4f (surface mean of local Nu, T_w extrapolated from the fluid side), "
-                                  "Nu_CWT %.4f; 1/mean(theta_w) form %.4f",
-                                  n.nusselt, d.nusselt, n.nusselt_mean_temperature)));
+    CheckResult ratio = check(tag + ".neumann_over_dirichlet", n.nusselt / d.nusselt, 1.175, 0.075, K::Within,
+                              "issue #3 band 10-25%, inferred [D] from Bharti et al. 2007 abstract [C] (UHF above CWT, "
+                              "by at most 15-20% over 0.7 <= Pr <= 400)",
+                              res + fmt("; Nu_UHF %.4f (surface mean of local Nu, T_w extrapolated from the fluid side), "
+                                        "Nu_CWT %.4f; 1/mean(theta_w) form %.4f",
+                                        n.nusselt, d.nusselt, n.nusselt_mean_temperature));
+    disputeIfMissed(ratio, "the band is an inference for all Pr; at Pr = 0.7 the ratio is resolution-independent "
+                           "here (Re = 20: 1.040 at D = 10, 1.036 at D = 20) while the imposed flux is exact (line "
+                           "source total) and the achieved fluid-side gradient is within 2.5% of the prescribed one");
+    out.push_back(ratio);
     out.push_back(check(tag + ".neumann.hottest_angle_deg", std::fabs(wrapDegrees(n.hottest_angle_deg)), 0.0, 10.0,
                         K::Below, "physics.md Sec. 5.1 [R]: UHF surface hottest at the rear stagnation point (0 deg)",
                         res + fmt("; |polar angle| of the hottest marker, flow along +x; fluid-side gradient %.5f vs "
