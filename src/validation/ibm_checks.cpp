@@ -215,8 +215,8 @@ std::vector<CheckResult> ibmHeatedCylinderChecks(const ValidationContext& ctx) {
                                         "Nu_CWT %.4f; 1/mean(theta_w) form %.4f",
                                         n.nusselt, d.nusselt, n.nusselt_mean_temperature));
     disputeIfMissed(ratio, "the band is an inference for all Pr; at Pr = 0.7 the ratio is resolution-independent "
-                           "here (Re = 20: 1.040 at D = 10, 1.036 at D = 20) while the imposed flux is exact (line "
-                           "source total) and the achieved fluid-side gradient is within 2.5% of the prescribed one");
+                           "here (Re = 20: 1.040 at D = 10, 1.036 at D = 20) and the achieved fluid-side gradient is "
+                           "within 2.5% of the prescribed one");
     out.push_back(ratio);
     out.push_back(check(tag + ".neumann.hottest_angle_deg", std::fabs(wrapDegrees(n.hottest_angle_deg)), 0.0, 10.0,
                         K::Below, "physics.md Sec. 5.1 [R]: UHF surface hottest at the rear stagnation point (0 deg)",
