@@ -21,6 +21,11 @@ find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports impossible overlaps in inlined std::string copies at -O3 (GCC bug
+  # 105329, fixed in 13); the warning fires inside libstdc++, not in our code.
+  add_compile_options(-Wno-restrict)
+endif()
 if(THERMOSED_NATIVE)
   add_compile_options(-march=native)
 endif()
