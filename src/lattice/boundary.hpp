@@ -42,8 +42,23 @@ struct DomainBoundaries {
   const ThermalBoundary& thermalAt(Side s) const { return thermal[static_cast<int>(s)]; }
   FlowBoundary& flowAt(Side s) { return flow[static_cast<int>(s)]; }
   ThermalBoundary& thermalAt(Side s) { return thermal[static_cast<int>(s)]; }
+  // Makes both sides along x (or y, or all four) periodic, for flow and heat alike.
+  void setPeriodicX() { setPeriodic(Side::Left, Side::Right); }
+  void setPeriodicY() { setPeriodic(Side::Bottom, Side::Top); }
+  void setPeriodicAll() {
+    setPeriodicX();
+    setPeriodicY();
+  }
   bool periodicX() const { return flowAt(Side::Left).kind == FlowBoundaryKind::Periodic; }
   bool periodicY() const { return flowAt(Side::Bottom).kind == FlowBoundaryKind::Periodic; }
+
+ private:
+  void setPeriodic(Side a, Side b) {
+    for (Side s : {a, b}) {
+      flowAt(s).kind = FlowBoundaryKind::Periodic;
+      thermalAt(s).kind = ThermalBoundaryKind::Periodic;
+    }
+  }
 };
 
 }  // namespace thermosed

@@ -81,8 +81,7 @@ int benchLbm(const BenchOptions& options) {
         cfg.ny = options.ny > 0 ? options.ny : cfg.nx;
         cfg.precision = prec;
         cfg.tau_f = 0.8;
-        for (auto& fb : cfg.boundaries.flow) fb.kind = FlowBoundaryKind::Periodic;
-        for (auto& tb : cfg.boundaries.thermal) tb.kind = ThermalBoundaryKind::Periodic;
+        cfg.boundaries.setPeriodicAll();
         if (thermal) {
           // A real thermal case: heat lattice plus the Boussinesq coupling.
           cfg.thermal = true;

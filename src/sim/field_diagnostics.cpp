@@ -35,9 +35,7 @@ void addFieldDiagnostics(const MacroFields& m, const LatticeConfig& cfg, const D
         const int y = vertical ? k : (side == Side::Bottom ? layer : m.ny - 1 - layer);
         return m.temperature[m.index(x, y)];
       };
-      // Quadratic through the wall (distance 0) and nodes at 1/2 and 3/2: inward gradient.
-      const double grad_in = (9.0 * at(0) - at(1) - 8.0 * tb.temperature) / 3.0;
-      sum += -grad_in;  // heat flux into the fluid per unit conductivity
+      sum += -wallNormalGradient(tb.temperature, at(0), at(1));  // heat flux into the fluid per unit conductivity
     }
     out["nusselt_" + sideName(side)] = sum / count * s.length / s.temperature_difference;
   }

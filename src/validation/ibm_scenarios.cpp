@@ -247,8 +247,7 @@ RestResult runBodyAtRest(ibm::DeltaKernel kernel, int steps) {
   cfg.thermal = true;
   cfg.tau_f = 0.7;
   cfg.tau_g = 0.8;
-  for (auto& f : cfg.boundaries.flow) f.kind = FlowBoundaryKind::Periodic;
-  for (auto& t : cfg.boundaries.thermal) t.kind = ThermalBoundaryKind::Periodic;
+  cfg.boundaries.setPeriodicAll();
   BodySpec body;
   body.position = {31.3, 32.6};
   body.diameter = 20.0;

@@ -5,24 +5,13 @@
 #include <numbers>
 
 #include "lattice/lattice.hpp"
+#include "sim/field_diagnostics.hpp"
 
 namespace thermosed::validation {
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-void setPeriodicX(LatticeConfig& cfg) {
-  cfg.boundaries.flowAt(Side::Left).kind = FlowBoundaryKind::Periodic;
-  cfg.boundaries.flowAt(Side::Right).kind = FlowBoundaryKind::Periodic;
-  cfg.boundaries.thermalAt(Side::Left).kind = ThermalBoundaryKind::Periodic;
-  cfg.boundaries.thermalAt(Side::Right).kind = ThermalBoundaryKind::Periodic;
-}
-
-void setPeriodicAll(LatticeConfig& cfg) {
-  for (auto& f : cfg.boundaries.flow) f.kind = FlowBoundaryKind::Periodic;
-  for (auto& t : cfg.boundaries.thermal) t.kind = ThermalBoundaryKind::Periodic;
-}
 
 // Parabola through three equally spaced samples: the extremum value and its offset in [-1, 1].
 std::pair<double, double> parabolicPeak(double ym, double y0, double yp) {
@@ -39,7 +28,7 @@ LatticeConfig channel(int H, double tau, Collision collision) {
   cfg.ny = H;
   cfg.tau_f = tau;
   cfg.collision = collision;
-  setPeriodicX(cfg);
+  cfg.boundaries.setPeriodicX();
   return cfg;
 }
 
@@ -116,7 +105,7 @@ double taylorGreenError(int N, double tau) {
   LatticeConfig cfg;
   cfg.nx = cfg.ny = N;
   cfg.tau_f = tau;
-  setPeriodicAll(cfg);
+  cfg.boundaries.setPeriodicAll();
   const double nu = (tau - 0.5) / 3.0, k = 2.0 * kPi / N, U = 0.04 * 32.0 / N;
   auto lat = Lattice::create(cfg);
   // Physics.md Sec. 6.3 (node centres at x + 1/2 keep the pattern symmetric in the box).
@@ -152,7 +141,7 @@ double advectedSineDecayRatio(int N, double tau_g, double ux) {
   cfg.tau_f = 0.8;
   cfg.thermal = true;
   cfg.tau_g = tau_g;
-  setPeriodicAll(cfg);
+  cfg.boundaries.setPeriodicAll();
   const double k = 2.0 * kPi / N, alpha = (tau_g - 0.5) / 3.0, A = 0.1;
   auto lat = Lattice::create(cfg);
   lat->initialize([&](int x, int) {
@@ -224,7 +213,7 @@ CavityResult naturalConvectionCavity(double Ra, int N, double Ub, Collision coll
     double nu0 = 0;
     for (int y = 0; y < N; ++y) {
       const double t0 = m.temperature[m.index(0, y)], t1 = m.temperature[m.index(1, y)];
-      nu0 += -(9.0 * t0 - t1 - 8.0 * 1.0) / 3.0;
+      nu0 += -wallNormalGradient(1.0, t0, t1);
     }
     r.nusselt_hot = nu0 / N * L / dT;
     return r.nusselt_mean;

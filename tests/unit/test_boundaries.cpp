@@ -7,17 +7,6 @@
 
 using namespace thermosed;
 
-namespace {
-
-void periodicX(LatticeConfig& c) {
-  c.boundaries.flowAt(Side::Left).kind = FlowBoundaryKind::Periodic;
-  c.boundaries.flowAt(Side::Right).kind = FlowBoundaryKind::Periodic;
-  c.boundaries.thermalAt(Side::Left).kind = ThermalBoundaryKind::Periodic;
-  c.boundaries.thermalAt(Side::Right).kind = ThermalBoundaryKind::Periodic;
-}
-
-}  // namespace
-
 TEST(Boundaries, FixedFluxWallGivesExactLinearProfile) {
   // Flux q into the fluid at the bottom, T = 0 at the top: -alpha dT/dy = q, so
   // T(y) = q (H - y) / alpha with y measured from the bottom wall (exact for the LBM).
@@ -26,7 +15,7 @@ TEST(Boundaries, FixedFluxWallGivesExactLinearProfile) {
   c.ny = 16;
   c.thermal = true;
   c.tau_g = 0.9;
-  periodicX(c);
+  c.boundaries.setPeriodicX();
   const double q = 1e-3, alpha = (c.tau_g - 0.5) / 3.0, H = c.ny;
   c.boundaries.thermalAt(Side::Bottom) = {ThermalBoundaryKind::FixedFlux, 0.0, q};
   c.boundaries.thermalAt(Side::Top) = {ThermalBoundaryKind::FixedTemperature, 0.0, 0.0};
@@ -141,7 +130,7 @@ TEST(Lattice, FloatStorageTracksDouble) {
   LatticeConfig c;
   c.nx = 4;
   c.ny = 16;
-  periodicX(c);
+  c.boundaries.setPeriodicX();
   c.boundaries.flowAt(Side::Top).velocity = Eigen::Vector2d(0.02, 0.0);
   auto d = Lattice::create(c);
   c.precision = Precision::Float;

@@ -44,8 +44,7 @@ BodyDiagnostics periodicFlow(int forcing_iterations, int thermal_iterations, int
   cfg.tau_f = 0.8;
   cfg.thermal = true;
   cfg.tau_g = 0.8;
-  for (auto& f : cfg.boundaries.flow) f.kind = FlowBoundaryKind::Periodic;
-  for (auto& t : cfg.boundaries.thermal) t.kind = ThermalBoundaryKind::Periodic;
+  cfg.boundaries.setPeriodicAll();
   BodySpec b;
   b.position = {30.2, 23.6};
   b.diameter = 14.0;
