@@ -17,6 +17,7 @@
 #include "sim/module_factory.hpp"
 #include "sim/run_case.hpp"
 #include "sim/simulation.hpp"
+#include "util/core_share.hpp"
 #ifdef THERMOSED_WITH_RENDER
 #include "render/render_service.hpp"
 #endif
@@ -50,12 +51,13 @@ int runSimulation(const CaseSpec& spec, const LatticeSetup& setup, const RunOpti
   // before anything is written.
   const bool pictures = !options.frames_dir.empty() || !options.movie_path.empty();
   const int frame_every = std::max(1, options.frame_every.value_or(spec.render.every));
+  CoreShare cores;  // the picture threads borrow a core from the simulation while they work
 #ifdef THERMOSED_WITH_RENDER
   std::unique_ptr<RenderService> render;
   if (pictures) {
     render = std::make_unique<RenderService>(spec.render, options.frames_dir, options.movie_path,
                                              options.width.value_or(0), options.height.value_or(0),
-                                             options.every_frame);
+                                             options.every_frame, &cores);
   }
   const SnapshotRequest render_request = render ? render->request() : SnapshotRequest{};
 #else
@@ -121,6 +123,7 @@ int runSimulation(const CaseSpec& spec, const LatticeSetup& setup, const RunOpti
   Progress progress(total_steps, nodes, options.quiet);
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.stepsDone() < total_steps) {
+    cores.applyToSimulationThread();
     sim.step();
     const long n = sim.stepsDone();
     const bool output_now = out_every > 0 && n % out_every == 0;
@@ -157,6 +160,7 @@ int runSimulation(const CaseSpec& spec, const LatticeSetup& setup, const RunOpti
     render->finish();
   }
 #endif
+  cores.applyToSimulationThread();  // no leases left: the final output gets every thread
   std::signal(SIGINT, previous_handler);
   std::signal(SIGTERM, SIG_DFL);
 
@@ -196,8 +200,11 @@ int runSimulation(const CaseSpec& spec, const LatticeSetup& setup, const RunOpti
     r["gl"] = rs.gl;
     if (!rs.error.empty()) r["error"] = rs.error;
     run["render"] = r;
-    std::fprintf(stderr, "frames: %ld rendered, %ld dropped, %ld written, %.1f ms per frame (%s)\n", rs.rendered,
-                 rs.dropped, rs.written, rs.mean_ms_per_frame, rs.gl.c_str());
+    std::fprintf(stderr,
+                 "frames: %ld rendered, %ld dropped, %ld written; %.1f ms per frame to draw (%.1f of it building "
+                 "the scene), %.1f ms to encode (%s)\n",
+                 rs.rendered, rs.dropped, rs.written, rs.mean_ms_per_frame, rs.mean_update_ms, rs.mean_encode_ms,
+                 rs.gl.c_str());
     if (!rs.error.empty()) std::fprintf(stderr, "thermosed: render error: %s\n", rs.error.c_str());
   }
 #endif

@@ -240,15 +240,54 @@ void LatticeImpl<Real>::computeMoments(MacroFields& out, bool with_vorticity) co
   out.uy.resize(count);
   if (config_.thermal) out.temperature.resize(count);
   else out.temperature.clear();
+  // The same moments as momentsAtPadded (Guo half-force velocity, physics.md Sec. 2.2),
+  // a row at a time from per-direction base pointers so that the compiler vectorises the
+  // x loop: a snapshot of a 1024^2 lattice took 16 ms through the per-node path.
+  const bool thermal = config_.thermal;
+  const double T0 = config_.reference_temperature;
+  const double bfx = config_.body_force.x(), bfy = config_.body_force.y();
+  const double gbx = config_.buoyancy.x(), gby = config_.buoyancy.y();
+  const int width = nx();
 #pragma omp parallel for schedule(static) if (count >= 32768)
   for (int y = 0; y < ny(); ++y) {
-    for (int x = 0; x < nx(); ++x) {
-      const NodeMoments m = momentsAtPadded(nodeIndex(x, y));
-      const std::size_t k = out.index(x, y);
-      out.density[k] = m.rho;
-      out.ux[k] = m.ux;
-      out.uy[k] = m.uy;
-      if (config_.thermal) out.temperature[k] = m.T;
+    const std::size_t n0 = nodeIndex(0, y), k0 = out.index(0, y);
+    const Real* f[Q];
+    const Real* g[Q];
+    for (int i = 0; i < Q; ++i) {
+      f[i] = f_.data() + incomingSlot(i, n0);
+      g[i] = thermal ? g_.data() + incomingSlot(i, n0) : nullptr;
+    }
+    const double* source = heat_source_.empty() ? nullptr : heat_source_.data() + n0;
+    const double* ibx = force_x_.empty() ? nullptr : force_x_.data() + n0;
+    const double* iby = force_y_.empty() ? nullptr : force_y_.data() + n0;
+    double* rho_out = out.density.data() + k0;
+    double* ux_out = out.ux.data() + k0;
+    double* uy_out = out.uy.data() + k0;
+    double* T_out = thermal ? out.temperature.data() + k0 : nullptr;
+    for (int x = 0; x < width; ++x) {
+      double rho = 1.0, jx = 0.0, jy = 0.0;
+      for (int i = 0; i < Q; ++i) {
+        const double v = f[i][x];
+        rho += v;
+        jx += cx[i] * v;
+        jy += cy[i] * v;
+      }
+      double Fx = bfx, Fy = bfy;
+      if (thermal) {
+        double dT = 0.0;
+        for (int i = 0; i < Q; ++i) dT += g[i][x];
+        if (source) dT += 0.5 * source[x];
+        T_out[x] = T0 + dT;
+        Fx += gbx * dT;
+        Fy += gby * dT;
+      }
+      if (ibx) {
+        Fx += ibx[x];
+        Fy += iby[x];
+      }
+      rho_out[x] = rho;
+      ux_out[x] = (jx + 0.5 * Fx) / rho;
+      uy_out[x] = (jy + 0.5 * Fy) / rho;
     }
   }
   if (with_vorticity) computeVorticity(out);

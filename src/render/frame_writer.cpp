@@ -193,6 +193,8 @@ void FrameWriter::run() {
     std::string error;
     bool png = false, movie = false;
     try {
+      // Held through the pipe write too: when it blocks, ffmpeg is the one encoding.
+      CoreShare::Lease busy(options_.cores);
       if (!options_.frames_dir.empty()) {
         char name[64];
         std::snprintf(name, sizeof name, "frame_%06ld.png", frame.index);

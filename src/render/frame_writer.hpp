@@ -19,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include "util/core_share.hpp"
+
 namespace thermosed {
 
 // RGB8, rows top to bottom, tightly packed.
@@ -28,9 +30,10 @@ struct RgbFrame {
   long index = 0;  // frame number, used in the PNG name
 };
 
-// A complete PNG file (8-bit RGB) in memory. Level 1-9 as zlib; 3 is fast and small
-// enough for smooth fields.
-std::string encodePng(const std::uint8_t* rgb, int width, int height, int level = 3);
+// A complete PNG file (8-bit RGB) in memory. Level 1-9 as zlib. Frames use 1: on a
+// 1280x720 cavity frame it packs 2.7 MB into 193 kB in 10 ms, where level 3 takes 18 ms
+// for 170 kB and level 6 41 ms for 131 kB (zlib 1.2.13, this machine).
+std::string encodePng(const std::uint8_t* rgb, int width, int height, int level = 1);
 
 // Full path of `name` on $PATH, if it is there and executable.
 std::optional<std::filesystem::path> findOnPath(const std::string& name);
@@ -42,7 +45,8 @@ class FrameWriter {
     std::string movie_path;  // empty: no movie
     int width = 1280, height = 720;
     double fps = 30.0;
-    int png_level = 3;
+    int png_level = 1;
+    CoreShare* cores = nullptr;  // leased while a frame is encoded and written (may be null)
     std::size_t queue = 3;  // frames waiting to be written before push() blocks
   };
   struct Stats {

@@ -3,6 +3,11 @@
 #include <GL/osmesa.h>
 #include <vtkAutoInit.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cstdlib>
+#include <cstring>
 
 #include <stdexcept>
 #include <string>
@@ -19,8 +24,15 @@ VTK_MODULE_INIT(vtkInteractionStyle);
 namespace thermosed {
 
 OffscreenContext::OffscreenContext(int width, int height)
-    : width_(width), height_(height), buffer_(static_cast<size_t>(width) * height * 4, 0) {
+    : width_(width),
+      height_(height),
+      osmesa_buffer_(static_cast<size_t>(width) * height * 4, 0),
+      pixels_(static_cast<size_t>(width) * height * 4, 0) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("frame size must be positive");
+  // llvmpipe rasterises on the drawing thread itself instead of starting one thread per
+  // core: the render thread is given one core (CoreShare) while the simulation keeps the
+  // others. Read when the first context is made; a value the user set is kept.
+  ::setenv("LP_NUM_THREADS", "0", 0);
   if (!gl::forwardingActive())
     throw std::runtime_error(
         "OpenGL forwarding is not active in this executable: link it against thermosed_core through CMake "
@@ -42,11 +54,12 @@ OffscreenContext::OffscreenContext(int width, int height)
   window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   window_->SetSize(width, height);
   window_->SetMultiSamples(0);  // llvmpipe multisampling costs more than it gives at this size
+  // Frames are read straight from VTK's framebuffer: the blit into the OSMesa buffer was
+  // one more full-frame pass (about 6 ms of 26 at 1280x720 on llvmpipe).
+  window_->SetFrameBlitModeToNoBlit();
   window_->InitializeFromCurrentContext();
   window_->SetIsCurrent(true);
   window_->SetReadyForRendering(true);
-  // VTK renders into its own framebuffer and blits into framebuffer 0 on Frame(),
-  // which is the OSMesa buffer (BlitToHardware, the default).
 }
 
 OffscreenContext::~OffscreenContext() {
@@ -60,26 +73,26 @@ OffscreenContext::~OffscreenContext() {
 }
 
 void OffscreenContext::makeCurrent() {
-  if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+  if (!OSMesaMakeCurrent(context_, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
     throw std::runtime_error("OSMesaMakeCurrent failed");
-  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 at the top, as image files store it
 }
 
 void OffscreenContext::render() {
   if (OSMesaGetCurrentContext() != context_) makeCurrent();
   window_->Render();
-  glFinish();
+  vtkNew<vtkUnsignedCharArray> pixels;  // a view of pixels_, not a copy
+  pixels->SetNumberOfComponents(4);
+  pixels->SetArray(pixels_.data(), static_cast<vtkIdType>(pixels_.size()), 1);
+  if (!window_->GetRGBACharPixelData(0, 0, width_ - 1, height_ - 1, 0, pixels) ||
+      pixels->GetPointer(0) != pixels_.data())
+    throw std::runtime_error("reading the frame back from OpenGL failed");
 }
 
 void OffscreenContext::copyRgb(std::vector<std::uint8_t>& out) const {
-  const size_t n = static_cast<size_t>(width_) * height_;
-  out.resize(n * 3);
-  const std::uint8_t* in = buffer_.data();
-  for (size_t i = 0; i < n; ++i) {
-    out[3 * i] = in[4 * i];
-    out[3 * i + 1] = in[4 * i + 1];
-    out[3 * i + 2] = in[4 * i + 2];
-  }
+  out.resize(static_cast<size_t>(width_) * height_ * 3);
+  std::uint8_t* o = out.data();
+  for (int y = 0; y < height_; ++y)  // top row first, as image files store it
+    for (int x = 0; x < width_; ++x, o += 3) std::memcpy(o, pixel(x, y), 3);
 }
 
 }  // namespace thermosed

@@ -50,7 +50,7 @@ int benchRender(bool json) {
     }
     // PNG compression runs on the writer thread, beside rendering: reported, not in fps.
     const auto p0 = clock::now();
-    const std::string png = encodePng(rgb.data(), kWidth, kHeight, 3);
+    const std::string png = encodePng(rgb.data(), kWidth, kHeight);
     const double png_ms = std::chrono::duration<double, std::milli>(clock::now() - p0).count();
 
     auto mean = [](const std::vector<double>& v) {

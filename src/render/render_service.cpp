@@ -12,10 +12,11 @@
 namespace thermosed {
 
 RenderService::RenderService(const RenderSpec& spec, std::string frames_dir, std::string movie_path, int width,
-                             int height, bool every_frame)
+                             int height, bool every_frame, CoreShare* cores)
     : spec_(spec),
       width_(width > 0 ? width : spec.width),
       height_(height > 0 ? height : spec.height),
+      cores_(cores),
       // A movie with dropped frames would play unevenly in simulation time.
       buffer_(every_frame || !movie_path.empty() ? SnapshotBuffer::Mode::EveryFrame : SnapshotBuffer::Mode::LatestOnly,
               2) {
@@ -26,6 +27,7 @@ RenderService::RenderService(const RenderSpec& spec, std::string frames_dir, std
   w.movie_path = std::move(movie_path);
   w.width = width_;
   w.height = height_;
+  w.cores = cores;
   writer_ = std::make_unique<FrameWriter>(w);
 
   // The context is made on the render thread (OpenGL contexts belong to one thread);
@@ -87,6 +89,7 @@ void RenderService::renderLoop(std::promise<void>* ready) {
   long index = 0;
   while (auto snapshot = buffer_.take()) {
     try {
+      CoreShare::Lease busy(cores_);
       const auto start = std::chrono::steady_clock::now();
       scene->update(*snapshot);
       context->render();
@@ -102,7 +105,9 @@ void RenderService::renderLoop(std::promise<void>* ready) {
         total_ms_ += ms;
         total_update_ms_ += scene->lastUpdateMs();
       }
-      // Blocks while the writer is behind; in live mode the buffer drops meanwhile.
+      // Blocks while the writer is behind (in live mode the buffer drops meanwhile):
+      // not working, so without the lease.
+      busy.release();
       writer_->push(std::move(frame));
     } catch (const std::exception& e) {
       fail(std::string("frame for step ") + std::to_string(snapshot->step) + " failed: " + e.what());

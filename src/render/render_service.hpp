@@ -24,6 +24,7 @@
 #include "io/case_spec.hpp"
 #include "sim/snapshot.hpp"
 #include "sim/snapshot_buffer.hpp"
+#include "util/core_share.hpp"
 
 namespace thermosed {
 
@@ -48,8 +49,10 @@ class RenderService {
   // empty movie_path: no movie. Throws std::invalid_argument for a bad RenderSpec and
   // std::runtime_error when a movie is asked for without ffmpeg on PATH or when no
   // OpenGL context can be made (the message says which).
+  // `cores` (may be null): the render and writer threads hold a lease on it while they
+  // work, so that the simulation steps on one thread fewer meanwhile.
   RenderService(const RenderSpec& spec, std::string frames_dir, std::string movie_path, int width, int height,
-                bool every_frame);
+                bool every_frame, CoreShare* cores = nullptr);
   ~RenderService();  // finish()
   RenderService(const RenderService&) = delete;
   RenderService& operator=(const RenderService&) = delete;
@@ -80,6 +83,7 @@ class RenderService {
 
   RenderSpec spec_;
   int width_, height_;
+  CoreShare* cores_;
   SnapshotBuffer buffer_;
   std::unique_ptr<FrameWriter> writer_;
   std::thread thread_;

@@ -7,14 +7,12 @@
 #include <vtkFloatArray.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkGlyphSource2D.h>
-#include <vtkImageActor.h>
 #include <vtkImageData.h>
 #include <vtkImageMapToColors.h>
-#include <vtkImageMapper3D.h>
-#include <vtkImageProperty.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPlaneSource.h>
 #include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -26,6 +24,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
@@ -115,7 +114,13 @@ struct ViewState {
   vtkNew<vtkImageData> image;
   vtkNew<vtkLookupTable> lut;
   vtkNew<vtkImageMapToColors> colors;
-  vtkNew<vtkImageActor> field;
+  // The field is one textured quad. vtkImageActor drew the same picture through its
+  // image-slice path at a higher cost per covered pixel: two 512^2 views at 1280x720
+  // took 13.6 ms of llvmpipe time that way against about 10.5 ms as quads.
+  vtkNew<vtkPlaneSource> quad;
+  vtkNew<vtkTexture> texture;
+  vtkNew<vtkPolyDataMapper> quad_mapper;
+  vtkNew<vtkActor> field;
   vtkNew<vtkScalarBarActor> bar;
   vtkNew<vtkTextActor> title;
   vtkNew<vtkTextActor> unit;  // the colour bar's quantity and unit, left of the bar
@@ -237,12 +242,16 @@ struct ScenePipeline::Impl {
     v.colors->SetInputData(v.image);
     v.colors->SetLookupTable(v.lut);
     v.colors->SetOutputFormatToRGB();
-    v.field->GetMapper()->SetInputConnection(v.colors->GetOutputPort());
-    v.field->GetMapper()->BorderOn();  // draw whole cells: node i covers [i - 1/2, i + 1/2]
-    v.field->SetInterpolate(options.interpolate);
-    v.field->GetProperty()->SetInterpolationType(options.interpolate ? VTK_LINEAR_INTERPOLATION
-                                                                     : VTK_NEAREST_INTERPOLATION);
-    v.renderer->AddViewProp(v.field);
+    v.texture->SetInputConnection(v.colors->GetOutputPort());
+    v.texture->SetInterpolate(options.interpolate);
+    v.texture->RepeatOff();  // clamp: the opposite edge must not bleed into the border cells
+    v.texture->EdgeClampOn();
+    v.quad_mapper->SetInputConnection(v.quad->GetOutputPort());
+    v.quad_mapper->ScalarVisibilityOff();
+    v.field->SetMapper(v.quad_mapper);
+    v.field->SetTexture(v.texture);
+    v.field->GetProperty()->LightingOff();
+    v.renderer->AddActor(v.field);
 
     v.renderer->AddActor(trail_actor);
     v.renderer->AddActor(arrow_actor);
@@ -376,6 +385,10 @@ struct ScenePipeline::Impl {
                               double(v.py + v.ph) / height);
       const double aw = v.pw - 2.0 * kSideMargin, ah = v.ph - kTopMargin - kBottomMargin;
       v.world_per_pixel = std::max(dw / std::max(aw, 1.0), dh / std::max(ah, 1.0));
+      // Whole cells: node i is the texel centre, covering [i - 1/2, i + 1/2].
+      v.quad->SetOrigin(-0.5, -0.5, 0.0);
+      v.quad->SetPoint1(nx - 0.5, -0.5, 0.0);
+      v.quad->SetPoint2(-0.5, ny - 0.5, 0.0);
       v.focal_x = (nx - 1) / 2.0;
       // Centre the domain in the space between the title row and the colour bar.
       v.focal_y = (ny - 1) / 2.0 - v.world_per_pixel * (kBottomMargin - kTopMargin) / 2.0;

@@ -1,5 +1,6 @@
 #include "sim/simulation.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <sstream>
 
@@ -22,8 +23,26 @@ void Simulation::step() {
   for (auto& m : modules_) m->afterStep(*lattice_);
 }
 
+std::shared_ptr<Snapshot> Simulation::reusableSnapshot() const {
+  // The render thread and the field writer drop their references when done; a snapshot
+  // only this list holds is free. The acquire fence pairs with the release in the other
+  // thread's last shared_ptr decrement, so its reads are over before we write.
+  for (auto& s : recycled_)
+    if (s.use_count() == 1) {
+      std::atomic_thread_fence(std::memory_order_acquire);
+      s->particles.clear();
+      s->trajectories.clear();
+      s->diagnostics.clear();
+      return s;
+    }
+  auto s = std::make_shared<Snapshot>();
+  constexpr std::size_t kKept = 3;  // the render buffer's two slots and the one being drawn
+  if (recycled_.size() < kKept) recycled_.push_back(s);
+  return s;
+}
+
 std::shared_ptr<Snapshot> Simulation::snapshot(const SnapshotRequest& request) const {
-  auto snap = std::make_shared<Snapshot>();
+  auto snap = reusableSnapshot();
   snap->case_name = spec_.name;
   snap->step = stepsDone();
   snap->time = time();
@@ -32,19 +51,26 @@ std::shared_ptr<Snapshot> Simulation::snapshot(const SnapshotRequest& request) c
   snap->nx = lattice_->nx();
   snap->ny = lattice_->ny();
   snap->thermal = lattice_->config().thermal;
-  // One pass over the lattice serves both the requested fields and the diagnostics.
+  // One pass over the lattice serves both the requested fields and the diagnostics,
+  // written into the snapshot's own buffers. A field nobody asked for goes back empty
+  // but keeps its capacity for the next time.
   MacroFields m;
+  m.density.swap(snap->density);
+  m.ux.swap(snap->ux);
+  m.uy.swap(snap->uy);
+  m.temperature.swap(snap->temperature);
+  m.vorticity.swap(snap->vorticity);
   lattice_->computeMoments(m, request.vorticity);
-  snap->diagnostics = diagnosticsFrom(m);
-  if (request.any_field()) {
-    if (request.density) snap->density = std::move(m.density);
-    if (request.velocity) {
-      snap->ux = std::move(m.ux);
-      snap->uy = std::move(m.uy);
-    }
-    if (request.temperature) snap->temperature = std::move(m.temperature);
-    if (request.vorticity) snap->vorticity = std::move(m.vorticity);
-  }
+  if (request.diagnostics) snap->diagnostics = diagnosticsFrom(m);
+  auto hand_over = [](std::vector<double>& from, std::vector<double>& to, bool wanted) {
+    to.swap(from);
+    if (!wanted) to.clear();
+  };
+  hand_over(m.density, snap->density, request.density);
+  hand_over(m.ux, snap->ux, request.velocity);
+  hand_over(m.uy, snap->uy, request.velocity);
+  hand_over(m.temperature, snap->temperature, request.temperature);
+  hand_over(m.vorticity, snap->vorticity, request.vorticity);
   if (request.particles) {
     for (const auto& mod : modules_) mod->fillSnapshot(*snap);
     if (request.trajectory_length > 0) {

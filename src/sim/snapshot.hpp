@@ -39,13 +39,14 @@ struct Snapshot {
   // Past centre positions per particle, oldest first, same order as `particles`.
   std::vector<std::vector<Eigen::Vector2d>> trajectories;
 
-  std::map<std::string, double> diagnostics;
+  std::map<std::string, double> diagnostics;  // filled only when requested
 };
 
 // Which parts of a snapshot the consumers need; the simulation computes nothing else.
 struct SnapshotRequest {
   bool density = false, velocity = false, temperature = false, vorticity = false;
   bool particles = true;
+  bool diagnostics = false;   // the diagnostics map (a second pass over the fields)
   int trajectory_length = 0;  // points kept per particle, 0 = none
   bool any_field() const { return density || velocity || temperature || vorticity; }
   // Several consumers (render, VTK export) share one snapshot: ask for the union.
@@ -55,6 +56,7 @@ struct SnapshotRequest {
     temperature = temperature || other.temperature;
     vorticity = vorticity || other.vorticity;
     particles = particles || other.particles;
+    diagnostics = diagnostics || other.diagnostics;
     trajectory_length = trajectory_length > other.trajectory_length ? trajectory_length : other.trajectory_length;
   }
 };

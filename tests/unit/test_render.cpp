@@ -39,7 +39,7 @@ Rgb pixel(const OffscreenContext& ctx, double col, double row) {
   EXPECT_LT(x, ctx.width());
   EXPECT_GE(y, 0);
   EXPECT_LT(y, ctx.height());
-  const std::uint8_t* p = ctx.rgba() + 4 * (static_cast<size_t>(y) * ctx.width() + x);
+  const std::uint8_t* p = ctx.pixel(x, y);
   return {p[0], p[1], p[2]};
 }
 

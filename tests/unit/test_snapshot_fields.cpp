@@ -1,0 +1,142 @@
+// The field pass behind every snapshot: the row-wise moment loop must give exactly what
+// the per-node definition gives (Guo half-force velocity, physics.md Sec. 2.2) on both
+// AA parities, and a recycled snapshot must carry the current state, only the fields
+// asked for, and never be refilled while somebody still holds it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "io/units.hpp"
+#include "lattice/lattice.hpp"
+#include "sim/simulation.hpp"
+#include "util/core_share.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+using namespace thermosed;
+
+namespace {
+
+NodeMoments swirl(int x, int y) {
+  NodeMoments m;
+  m.rho = 1.0 + 0.01 * std::sin(0.3 * x + 0.2 * y);
+  m.ux = 0.03 * std::sin(0.25 * y);
+  m.uy = -0.02 * std::cos(0.21 * x);
+  m.T = 0.5 + 0.1 * std::cos(0.17 * x * y);
+  return m;
+}
+
+}  // namespace
+
+TEST(FieldPass, RowWiseMomentsEqualPerNodeMomentsOnBothParities) {
+  // Every force term of the velocity definition is switched on: body force, buoyancy,
+  // an immersed-boundary force field and a heat source (which also shifts T by G/2).
+  LatticeConfig c;
+  c.nx = 37;  // odd, and not a multiple of any vector width
+  c.ny = 23;
+  c.thermal = true;
+  c.tau_f = 0.8;
+  c.tau_g = 0.7;
+  c.body_force = Eigen::Vector2d(1e-5, -2e-5);
+  c.buoyancy = Eigen::Vector2d(0.0, 1e-4);
+  c.external_force_field = true;
+  c.heat_source_field = true;
+  c.boundaries.setPeriodicAll();
+  auto lat = Lattice::create(c);
+  lat->initialize(swirl);
+  for (int y = 0; y < c.ny; ++y)
+    for (int x = 0; x < c.nx; ++x) {
+      const std::size_t n = lat->nodeIndex(x, y);
+      lat->forceX()[n] = 1e-4 * std::sin(0.4 * x);
+      lat->forceY()[n] = -1e-4 * std::cos(0.3 * y);
+      lat->heatSource()[n] = 1e-3 * std::sin(0.1 * (x + y));
+    }
+  for (int parity = 0; parity < 2; ++parity) {
+    lat->advance(1);
+    MacroFields m;
+    lat->computeMoments(m);
+    ASSERT_EQ(m.temperature.size(), static_cast<std::size_t>(c.nx * c.ny));
+    for (int y = 0; y < c.ny; ++y)
+      for (int x = 0; x < c.nx; ++x) {
+        const NodeMoments e = lat->momentsAt(x, y);
+        const std::size_t k = m.index(x, y);
+        // Same operations in the same order: equal to the last bit or one rounding.
+        EXPECT_NEAR(m.density[k], e.rho, 1e-15) << x << "," << y;
+        EXPECT_NEAR(m.ux[k], e.ux, 1e-16) << x << "," << y;
+        EXPECT_NEAR(m.uy[k], e.uy, 1e-16) << x << "," << y;
+        EXPECT_NEAR(m.temperature[k], e.T, 1e-15) << x << "," << y;
+      }
+  }
+}
+
+TEST(FieldPass, SnapshotsAreRecycledOnlyWhenNobodyHoldsThem) {
+  CaseSpec spec;
+  spec.name = "recycle";
+  spec.nx = 24;
+  spec.ny = 16;
+  spec.fluid.units = UnitSystem::Lattice;
+  spec.fluid.tau = 0.8;
+  spec.heat.enabled = true;
+  spec.heat.tau = 0.8;
+  Simulation sim(spec, convertUnits(spec));
+  sim.lattice().initialize(swirl);
+  SnapshotRequest all;
+  all.velocity = all.temperature = all.density = true;
+
+  auto first = sim.snapshot(all);
+  const double* first_buffer = first->temperature.data();
+  auto second = sim.snapshot(all);  // `first` is still held: a different snapshot
+  EXPECT_NE(second.get(), first.get());
+  EXPECT_NE(second->temperature.data(), first_buffer);
+
+  first.reset();
+  second.reset();
+  sim.step();
+  SnapshotRequest temperature_only;
+  temperature_only.temperature = true;
+  auto third = sim.snapshot(temperature_only);
+  // The freed snapshot's buffer is reused, and refilled with the state after the step.
+  EXPECT_EQ(third->temperature.data(), first_buffer);
+  EXPECT_EQ(third->step, 1);
+  for (int y = 0; y < spec.ny; ++y)
+    for (int x = 0; x < spec.nx; ++x)
+      ASSERT_DOUBLE_EQ(third->temperature[y * spec.nx + x], sim.lattice().momentsAt(x, y).T);
+  // Fields not asked for this time are empty, as the Snapshot contract says.
+  EXPECT_TRUE(third->ux.empty());
+  EXPECT_TRUE(third->uy.empty());
+  EXPECT_TRUE(third->density.empty());
+  EXPECT_TRUE(third->diagnostics.empty());
+}
+
+TEST(CoreShare, EachLeaseTakesOneSimulationThreadDownToOne) {
+  CoreShare share(3);
+  EXPECT_EQ(share.simulationThreads(), 3);
+  {
+    CoreShare::Lease render(&share);
+    EXPECT_EQ(share.simulationThreads(), 2);
+    {
+      CoreShare::Lease encode(&share);
+      CoreShare::Lease third(&share);
+      EXPECT_EQ(share.simulationThreads(), 1);  // never zero
+    }
+    render.release();
+    EXPECT_EQ(share.simulationThreads(), 3);
+  }  // a released lease gives nothing back twice
+  EXPECT_EQ(share.simulationThreads(), 3);
+  CoreShare::Lease none(nullptr);  // picture threads without a share: no effect, no crash
+#ifdef _OPENMP
+  const int before = omp_get_max_threads();
+  CoreShare two(2);
+  {
+    CoreShare::Lease busy(&two);
+    two.applyToSimulationThread();
+    EXPECT_EQ(omp_get_max_threads(), 1);
+  }
+  two.applyToSimulationThread();
+  EXPECT_EQ(omp_get_max_threads(), 2);
+  omp_set_num_threads(before);
+#endif
+}
