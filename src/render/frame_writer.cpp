@@ -40,8 +40,11 @@ void putChunk(std::string& out, const char* type, const std::string& data) {
 std::string encodePng(const std::uint8_t* rgb, int width, int height, int level) {
   // Filter "Up" on every row: nearly free to compute, and smooth fields and flat
   // backgrounds turn into long runs of zeros that zlib packs well at low levels.
+  // The scratch buffers live as long as the thread, so frames reuse warm pages.
+  thread_local std::vector<std::uint8_t> filtered;
+  thread_local std::string packed;
   const size_t stride = static_cast<size_t>(width) * 3;
-  std::vector<std::uint8_t> filtered((stride + 1) * height);
+  filtered.resize((stride + 1) * height);
   for (int y = 0; y < height; ++y) {
     std::uint8_t* row = filtered.data() + y * (stride + 1);
     const std::uint8_t* cur = rgb + y * stride;
@@ -55,7 +58,7 @@ std::string encodePng(const std::uint8_t* rgb, int width, int height, int level)
     }
   }
   uLongf packed_size = compressBound(static_cast<uLong>(filtered.size()));
-  std::string packed(packed_size, '\0');
+  packed.resize(packed_size);
   if (compress2(reinterpret_cast<Bytef*>(packed.data()), &packed_size, filtered.data(),
                 static_cast<uLong>(filtered.size()), level) != Z_OK)
     throw std::runtime_error("PNG compression failed");
@@ -158,6 +161,14 @@ void FrameWriter::push(RgbFrame frame) {
   not_empty_.notify_one();
 }
 
+std::vector<std::uint8_t> FrameWriter::recycledBuffer() {
+  std::lock_guard lock(mutex_);
+  if (spare_buffers_.empty()) return {};
+  auto b = std::move(spare_buffers_.back());
+  spare_buffers_.pop_back();
+  return b;
+}
+
 void FrameWriter::writeMovieFrame(const RgbFrame& frame) {
   if (pipe_fd_ < 0) return;
   if (frame.width != options_.width || frame.height != options_.height)
@@ -211,6 +222,7 @@ void FrameWriter::run() {
     }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::lock_guard lock(mutex_);
+    if (spare_buffers_.size() < options_.queue + 1) spare_buffers_.push_back(std::move(frame.rgb));
     ++stats_.frames;
     stats_.pngs += png;
     stats_.movie_frames += movie;

@@ -67,6 +67,9 @@ class FrameWriter {
   // Queues a frame; waits while `queue` frames are pending (frames are never dropped here:
   // dropping, when wanted, happens before rendering, in the SnapshotBuffer).
   void push(RgbFrame frame);
+  // The pixel buffer of a frame already written, to render the next one into (empty
+  // when none is free). Fresh 2.7 MB buffers cost page faults on every frame.
+  std::vector<std::uint8_t> recycledBuffer();
   // Writes everything queued, closes the movie and waits for ffmpeg. Idempotent.
   void finish();
 
@@ -88,6 +91,7 @@ class FrameWriter {
   mutable std::mutex mutex_;
   std::condition_variable not_empty_, not_full_;
   std::deque<RgbFrame> queue_;
+  std::vector<std::vector<std::uint8_t>> spare_buffers_;
   bool closing_ = false, finished_ = false;
   Stats stats_;
   double encode_ms_total_ = 0;

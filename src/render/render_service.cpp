@@ -94,6 +94,7 @@ void RenderService::renderLoop(std::promise<void>* ready) {
       scene->update(*snapshot);
       context->render();
       RgbFrame frame;
+      frame.rgb = writer_->recycledBuffer();
       frame.width = width_;
       frame.height = height_;
       frame.index = index++;
