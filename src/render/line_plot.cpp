@@ -79,6 +79,14 @@ void writeLinePlot(const PlotSpec& spec, const std::filesystem::path& png) {
   }
 
   ctx.render();
+  if (spec.log_x || spec.log_y) {
+    // A log axis becomes active only once the first render has found positive bounds, while
+    // the plots have already cached their points in linear coordinates (then drawn off-chart):
+    // invalidate the caches and draw again.
+    for (vtkIdType i = 0; i < chart->GetNumberOfPlots(); ++i) chart->GetPlot(i)->GetInput()->Modified();
+    chart->RecalculateBounds();
+    ctx.render();
+  }
   std::vector<std::uint8_t> rgb;
   ctx.copyRgb(rgb);
   const std::string bytes = encodePng(rgb.data(), spec.width, spec.height);

@@ -10,29 +10,33 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <vector>
 
 #include "render/line_plot.hpp"
 
 using namespace thermosed;
 
-TEST(LinePlot, DrawsARisingLineWhereItShould) {
+namespace {
+
+// Draws one red series into a PNG and returns the least-squares slope (image row against
+// column, rows counting upwards) of its red pixels; fails when there are too few of them.
+double redLineSlope(bool log_axes, const std::vector<double>& x, const std::vector<double>& y) {
   PlotSpec spec;
   spec.title = "test";
   spec.x_label = "x";
   spec.y_label = "y";
+  spec.log_x = spec.log_y = log_axes;
   PlotSeries s;
-  s.label = "y = x";
+  s.label = "line";
   s.rgb[0] = 255;
   s.rgb[1] = 0;
   s.rgb[2] = 0;
-  for (int i = 0; i <= 10; ++i) {
-    s.x.push_back(i);
-    s.y.push_back(i);
-  }
+  s.x = x;
+  s.y = y;
   spec.series.push_back(s);
   const auto path = std::filesystem::temp_directory_path() / "thermosed_line_plot_test.png";
   writeLinePlot(spec, path);
-  ASSERT_TRUE(std::filesystem::exists(path));
+  EXPECT_TRUE(std::filesystem::exists(path));
 
   vtkNew<vtkPNGReader> reader;
   reader->SetFileName(path.c_str());
@@ -40,9 +44,8 @@ TEST(LinePlot, DrawsARisingLineWhereItShould) {
   vtkImageData* img = reader->GetOutput();
   int dims[3];
   img->GetDimensions(dims);
-  ASSERT_EQ(dims[0], spec.width);
-  ASSERT_EQ(dims[1], spec.height);
-  // VTK image rows count upwards: a rising line has its red pixels' row grow with column.
+  EXPECT_EQ(dims[0], spec.width);
+  EXPECT_EQ(dims[1], spec.height);
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   long n = 0;
   for (int j = 0; j < dims[1]; ++j)
@@ -56,10 +59,30 @@ TEST(LinePlot, DrawsARisingLineWhereItShould) {
         ++n;
       }
     }
-  ASSERT_GT(n, 200) << "too few red pixels";
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-  EXPECT_GT(slope, 0.3);  // the plot area is wider than tall, so the slope is below 1
   if (!std::getenv("THERMOSED_KEEP_TEST_OUTPUT")) std::filesystem::remove(path);
+  EXPECT_GT(n, 200) << "too few red pixels";
+  if (n < 2) return 0.0;
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+}  // namespace
+
+TEST(LinePlot, DrawsARisingLineWhereItShould) {
+  std::vector<double> x, y;
+  for (int i = 0; i <= 10; ++i) {
+    x.push_back(i);
+    y.push_back(i);
+  }
+  // VTK image rows count upwards: a rising line has its red pixels' row grow with column.
+  EXPECT_GT(redLineSlope(false, x, y), 0.3);  // the plot area is wider than tall, so the slope is below 1
+}
+
+// Log-log axes (the convergence plot): y = 1/x must come out as a falling line inside the
+// chart. Before the second render in writeLinePlot the points were cached in linear
+// coordinates and drawn off-chart, leaving only axes.
+TEST(LinePlot, DrawsALogLogLine) {
+  const std::vector<double> x{10.0, 20.0, 40.0}, y{0.1, 0.05, 0.025};
+  EXPECT_LT(redLineSlope(true, x, y), -0.2);
 }
 
 #endif  // THERMOSED_WITH_RENDER
