@@ -58,7 +58,8 @@ double recirculationLength(const MacroFields& m, double xc, int yc, double R) {
 
 CylinderFlowResult runCylinderFlow(const CylinderFlowParams& p) {
   const int D = p.diameter;
-  const double U = p.velocity, nu = U * D / p.reynolds;
+  const double nu = p.tau_f > 0.0 ? (p.tau_f - 0.5) / 3.0 : p.velocity * D / p.reynolds;  // ZH16 Eq. 3
+  const double U = p.tau_f > 0.0 ? p.reynolds * nu / D : p.velocity;
   const bool thermal = p.thermal != ThermalCondition::None;
   LatticeConfig cfg;
   double xc, yc;
@@ -113,6 +114,8 @@ CylinderFlowResult runCylinderFlow(const CylinderFlowParams& p) {
   CylinderFlowResult r;
   r.nx = cfg.nx;
   r.ny = cfg.ny;
+  r.velocity = U;
+  r.tau_f = cfg.tau_f;
   double cd_prev = 0.0, nu_prev = 0.0;
   int calm = 0;
   while (r.steps < p.max_steps) {

@@ -14,6 +14,9 @@ struct CylinderFlowParams {
   double prandtl = 0.7;
   int diameter = 20;           // D [nodes]
   double velocity = 0.1;       // U [lattice]
+  // If > 0: tau_f is held at this value and U = Re nu / D follows (diffusive scaling, U ~ 1/D);
+  // `velocity` is then ignored. 0: U = `velocity` and tau_f = 3 U D / Re + 1/2 (acoustic scaling).
+  double tau_f = 0.0;
   // Unconfined: domain length x height in diameters, centre `upstream` diameters from the inlet;
   // top and bottom move with the free stream (moving walls), outlet zero-gradient.
   double length = 40.0, height = 20.0, upstream = 10.0;
@@ -41,6 +44,7 @@ struct CylinderFlowResult {
   long steps = 0;
   bool converged = false;
   int nx = 0, ny = 0;
+  double velocity = 0.0, tau_f = 0.0;  // the U and tau_f actually used [lattice]
 };
 
 CylinderFlowResult runCylinderFlow(const CylinderFlowParams& p);
