@@ -1,5 +1,6 @@
 #include "validation/ibm_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -259,80 +260,119 @@ std::vector<CheckResult> ibmKuehnGoldsteinChecks(const ValidationContext& ctx) {
 
 std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
   std::vector<CheckResult> out;
-  const int Ds[3] = {10, 20, 40};
-  auto diameter = [&](int i) { return ctx.quick ? Ds[i] / 2 + 5 : Ds[i]; };  // quick: 10, 15, 25
+  // Grid convergence at Re = 20, Pr = 0.7 in diffusive scaling: tau_f is fixed (so are nu, alpha
+  // and the tau-dependent IBM slip and bounce-back errors) and U = Re nu / D, so the
+  // compressibility error ~ Ma^2 ~ 1/D^2 (physics.md Sec. 7 [R: Krueger et al. 2017]) fades
+  // faster than the first-order diffuse-interface error. Measured (16 D x 8 D, explicit pass),
+  // Nu at D = 10/20/40: U = 0.1 fixed (tau_f 0.65/0.8/1.1) 2.6825/2.6590/2.6309, order -0.26;
+  // tau_f = 0.65 fixed 2.6825/2.6489/2.6252, order 0.50 (Cd order 1.25 -> 1.40). At D = 20,
+  // tau_f 0.65 -> 0.8 (U 0.05 -> 0.1) alone moves Nu by +0.0101 and Cd by +0.0176, about the size
+  // of the grid change 20 -> 40: fixed U mixed a tau/Mach error into the grid error. tau_f is the
+  // one giving U = 0.1 on the coarsest grid; steps grow as D^2 / (tau_f - 1/2). The Nu order
+  // stays below 1 in this range and is not a Mach effect: at tau_f = 0.575 (U halved) the
+  // explicit Nu is 2.6680/2.6440/2.6232, order 0.21 (5 iterations at 0.65: order 0.26).
+  const int D0 = ctx.quick ? 8 : 10;
+  const int Ds[3] = {D0, 2 * D0, 4 * D0};  // ratio 2 for the Richardson order below
+  const double Re = 20.0, tau_f = 0.5 + 3.0 * 0.1 * D0 / Re;
   // Two series: the explicit single pass (ZH16), and 5 multi-direct-forcing and 5 thermal
-  // iterations. At a fixed lattice velocity the explicit pass leaves a slip proportional to
-  // nu and alpha (which grow with D at fixed Re), so only the iterated series can show the
-  // first order of the diffuse interface itself.
+  // iterations (physics.md Sec. 3.3, 3.4).
   struct Series {
     const char* tag;
     int iterations;
-    double cd[3], nu[3];
-    long steps[3];
-    double p_cd, p_nu;
-  } series[2] = {{"explicit", 1, {}, {}, {}, 0, 0}, {"iterated5", 5, {}, {}, {}, 0, 0}};
+    CylinderFlowResult r[3];
+    double p_cd, p_nu, cd_inf, nu_inf;
+  } series[2] = {{"explicit", 1, {}, 0, 0, 0, 0}, {"iterated5", 5, {}, 0, 0, 0, 0}};
   for (Series& s : series) {
     for (int i = 0; i < 3; ++i) {
       CylinderFlowParams p;
-      p.reynolds = 20.0;
-      // One domain in diameters for all three (blockage 1/8: the order is a self-convergence
-      // figure; the error columns against the unconfined references include the blockage).
-      p.diameter = diameter(i);
+      p.reynolds = Re;
+      // One domain in diameters for all three (affordable at D = 40 with U = 0.025); its
+      // blockage (1/8, moving side walls at 4 D) shifts the D -> infinity limit itself, so the
+      // errors below are measured against this set-up's own extrapolate, not the literature.
+      p.diameter = Ds[i];
+      p.tau_f = tau_f;
       p.length = 16.0;
       p.height = 8.0;
       p.upstream = 5.0;
+      // Steady: relative change of Cd and Nu below 1e-5 per 5 convective times D / U (twice),
+      // the same physical criterion at every D (500 steps at D = 10, 8000 at D = 40). At D = 20
+      // a tolerance of 1e-7 instead moved Cd by 6e-6 and Nu by 2e-6 (relative).
+      p.check_every = static_cast<int>(std::lround(5.0 * Ds[i] * Ds[i] / (Re * (tau_f - 0.5) / 3.0)));
       p.steady_tolerance = 1e-5;
+      p.max_steps = 400L * p.check_every;
       p.thermal = ThermalCondition::Dirichlet;
       p.forcing_iterations = s.iterations;
       p.thermal_iterations = s.iterations;
-      const CylinderFlowResult r = runCylinderFlow(p);
-      s.cd[i] = r.cd;
-      s.nu[i] = r.nusselt;
-      s.steps[i] = r.steps;
+      s.r[i] = runCylinderFlow(p);
     }
-    // Observed order from three resolutions with ratio 2 (Richardson): p = log2(|f1 - f2| / |f2 - f3|).
-    s.p_cd = std::log2(std::fabs(s.cd[0] - s.cd[1]) / std::fabs(s.cd[1] - s.cd[2]));
-    s.p_nu = std::log2(std::fabs(s.nu[0] - s.nu[1]) / std::fabs(s.nu[1] - s.nu[2]));
+    // Observed order from three resolutions with ratio 2 (Richardson; Roache 1998):
+    // p = log2(|f1 - f2| / |f2 - f3|), extrapolate f_inf = f3 + (f3 - f2) / (2^p - 1).
+    auto order = [](double f1, double f2, double f3) { return std::log2(std::fabs(f1 - f2) / std::fabs(f2 - f3)); };
+    auto extrapolate = [](double f2, double f3, double p) { return f3 + (f3 - f2) / (std::exp2(p) - 1.0); };
+    s.p_cd = order(s.r[0].cd, s.r[1].cd, s.r[2].cd);
+    s.p_nu = order(s.r[0].nusselt, s.r[1].nusselt, s.r[2].nusselt);
+    s.cd_inf = extrapolate(s.r[1].cd, s.r[2].cd, s.p_cd);
+    s.nu_inf = extrapolate(s.r[1].nusselt, s.r[2].nusselt, s.p_nu);
   }
-  const double cd_ref = 2.045, nu_ref = 2.4653;
+  // Literature values for the unconfined cylinder, for the offset of the extrapolates only.
+  const double cd_ref = 2.045, nu_ref = 2.4653;  // Dennis & Chang 1970; Bharti et al. 2007 [R]
   if (!ctx.out_dir.empty()) {
     std::filesystem::create_directories(ctx.out_dir);
     std::ofstream f(std::filesystem::path(ctx.out_dir) / "ibm_convergence.csv");
-    f << "# heated cylinder Re = 20, Pr = 0.7, Dirichlet, cosine4, domain 16 D x 8 D, U = 0.1; references Cd 2.045 "
-         "(Dennis & Chang, unconfined), Nu 2.4653 (Bharti [R], unconfined)\n";
-    f << "series,diameter,cd,cd_error,nusselt,nusselt_error,steps\n";
+    f.precision(7);
+    f << "# heated cylinder Re = 20, Pr = 0.7, Dirichlet T_w = 1, cosine4; domain 16 D x 8 D (blockage 1/8, side "
+         "walls moving at U), centre 5 D from the inlet\n"
+         "# diffusive scaling: tau_f = "
+      << tau_f << " fixed, U = Re nu / D; steady when Cd and Nu change by < 1e-5 (relative) per 5 D/U steps\n"
+         "# cd_error, nusselt_error: f(D) / f_inf - 1, f_inf = Richardson extrapolate of the same series and set-up "
+         "with its observed order (not the unconfined literature value)\n";
+    f << "series,diameter,tau_f,velocity,steps,steady,cd,cd_error,nusselt,nusselt_error\n";
     for (const Series& s : series)
       for (int i = 0; i < 3; ++i)
-        f << s.tag << ',' << diameter(i) << ',' << s.cd[i] << ',' << s.cd[i] / cd_ref - 1.0 << ',' << s.nu[i] << ','
-          << s.nu[i] / nu_ref - 1.0 << ',' << s.steps[i] << '\n';
+        f << s.tag << ',' << Ds[i] << ',' << s.r[i].tau_f << ',' << s.r[i].velocity << ',' << s.r[i].steps << ','
+          << s.r[i].converged << ',' << s.r[i].cd << ',' << s.r[i].cd / s.cd_inf - 1.0 << ',' << s.r[i].nusselt << ','
+          << s.r[i].nusselt / s.nu_inf - 1.0 << '\n';
     for (const Series& s : series)
-      f << "# observed order (Richardson), " << s.tag << ": cd " << s.p_cd << ", nusselt " << s.p_nu << "\n";
+      f << "# " << s.tag << ": observed order cd " << s.p_cd << ", nusselt " << s.p_nu << "; extrapolated cd "
+        << s.cd_inf << " (" << 100.0 * (s.cd_inf / cd_ref - 1.0) << "% vs unconfined 2.045, Dennis & Chang 1970), "
+        << "nusselt " << s.nu_inf << " (" << 100.0 * (s.nu_inf / nu_ref - 1.0)
+        << "% vs unconfined 2.4653, Bharti et al. 2007): the blockage, not the grid\n";
   }
   std::string plot_note = "; no PNG (built without the render side)";
 #ifdef THERMOSED_WITH_RENDER
   if (!ctx.out_dir.empty()) {
     try {
       PlotSpec plot;
-      plot.title = "Heated cylinder Re = 20: change between resolutions (self-convergence)";
-      plot.x_label = "D [nodes]";
-      plot.y_label = "|f(D) - f(2D)| / f(2D)";
+      plot.title = "Heated cylinder Re = 20, Pr = 0.7: error vs D (diffusive scaling)";
+      plot.x_label = "D [lattice spacings]";
+      plot.y_label = "|f(D) / f_inf - 1|, f_inf Richardson extrapolate";
       plot.log_x = plot.log_y = true;
       const unsigned char colours[4][3] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189}};
       int c = 0;
+      double y0 = 0.0;  // largest error at the coarsest D, anchors the reference slope
       for (const Series& s : series) {
         for (int q = 0; q < 2; ++q, ++c) {
           PlotSeries ps;
-          ps.label = std::string(q == 0 ? "Cd " : "Nu ") + s.tag;
+          ps.label = std::string(q == 0 ? "Cd, " : "Nu, ") + s.tag;
           for (int k = 0; k < 3; ++k) ps.rgb[k] = colours[c][k];
-          for (int i = 0; i < 2; ++i) {
-            const double* f = q == 0 ? s.cd : s.nu;
-            ps.x.push_back(diameter(i));
-            ps.y.push_back(std::fabs(f[i] - f[i + 1]) / f[i + 1]);
+          for (int i = 0; i < 3; ++i) {
+            const double f = q == 0 ? s.r[i].cd : s.r[i].nusselt, inf = q == 0 ? s.cd_inf : s.nu_inf;
+            ps.x.push_back(Ds[i]);
+            ps.y.push_back(std::fabs(f / inf - 1.0));
           }
+          y0 = std::max(y0, ps.y[0]);
           plot.series.push_back(ps);
         }
       }
+      PlotSeries slope;
+      slope.label = "first order, slope -1";
+      slope.rgb[0] = slope.rgb[1] = slope.rgb[2] = 90;
+      slope.markers = false;
+      for (int i = 0; i < 3; ++i) {
+        slope.x.push_back(Ds[i]);
+        slope.y.push_back(1.5 * y0 * Ds[0] / Ds[i]);
+      }
+      plot.series.push_back(slope);
       writeLinePlot(plot, std::filesystem::path(ctx.out_dir) / "ibm_convergence.png");
       plot_note = "; PNG ibm_convergence.png";
     } catch (const std::exception& e) {
@@ -342,15 +382,15 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
 #endif
   const char* src = "physics.md Sec. 6.1 [R]: a diffuse-interface IBM converges at first order (order 1 +- 0.5) [D]";
   for (const Series& s : series) {
-    const std::string note = fmt("Cd %.4f, %.4f, %.4f; ", s.cd[0], s.cd[1], s.cd[2]) +
-                             fmt("Nu %.4f, %.4f, %.4f at D = %g, ", s.nu[0], s.nu[1], s.nu[2], diameter(0)) +
-                             fmt("%g, %g; CSV ibm_convergence.csv", diameter(1), diameter(2)) + plot_note;
+    const std::string note =
+        fmt("tau_f %.3g, U = %.3g/%.3g/%.3g; ", tau_f, s.r[0].velocity, s.r[1].velocity, s.r[2].velocity) +
+        fmt("Cd %.4f, %.4f, %.4f; ", s.r[0].cd, s.r[1].cd, s.r[2].cd) +
+        fmt("Nu %.4f, %.4f, %.4f at D = %g, ", s.r[0].nusselt, s.r[1].nusselt, s.r[2].nusselt, Ds[0]) +
+        fmt("%g, %g; %g steps at the finest; CSV ibm_convergence.csv", Ds[1], Ds[2], s.r[2].steps) + plot_note +
+        (s.r[0].converged && s.r[1].converged && s.r[2].converged ? "" : "; NOT STEADY at max_steps");
     const std::string n = std::string("ibm.convergence.re20.") + s.tag;
     out.push_back(check(n + ".cd_order", s.p_cd, 1.0, 0.5, K::Within, src, note));
-    out.push_back(check(n + ".nusselt_order", s.p_nu, 1.0, 0.5, K::Within, src,
-                        note + (s.iterations == 1 ? "; explicit pass: temperature slip ~ alpha_lat, which grows with "
-                                                    "D at fixed U and Re, so Nu need not converge"
-                                                  : "")));
+    out.push_back(check(n + ".nusselt_order", s.p_nu, 1.0, 0.5, K::Within, src, note));
   }
   return out;
 }
@@ -370,7 +410,7 @@ std::vector<CheckGroup> ibmCheckGroups() {
       {"ibm-heated-cylinder", "forced convection Re = 10, 20, 40, Pr = 0.7: Dirichlet Nu, Neumann ratio, hottest point",
        ibmHeatedCylinderChecks},
       {"ibm-kuehn-goldstein", "natural convection in the concentric annulus, Ra = 1e3, 1e4", ibmKuehnGoldsteinChecks},
-      {"ibm-convergence", "heated cylinder Re = 20 at D = 10, 20, 40: observed order, CSV", ibmConvergenceChecks},
+      {"ibm-convergence", "heated cylinder Re = 20 at D = 10, 20, 40 (fixed tau_f): observed order, CSV, PNG", ibmConvergenceChecks},
   };
 }
 
