@@ -1,6 +1,5 @@
 #include "sim/simulation.hpp"
 
-#include <atomic>
 #include <cmath>
 #include <sstream>
 
@@ -24,21 +23,29 @@ void Simulation::step() {
 }
 
 std::shared_ptr<Snapshot> Simulation::reusableSnapshot() const {
-  // The render thread and the field writer drop their references when done; a snapshot
-  // only this list holds is free. The acquire fence pairs with the release in the other
-  // thread's last shared_ptr decrement, so its reads are over before we write.
-  for (auto& s : recycled_)
-    if (s.use_count() == 1) {
-      std::atomic_thread_fence(std::memory_order_acquire);
-      s->particles.clear();
-      s->trajectories.clear();
-      s->diagnostics.clear();
-      return s;
+  std::unique_ptr<Snapshot> s;
+  {
+    std::lock_guard lock(pool_->mutex);
+    if (!pool_->free.empty()) {
+      s = std::move(pool_->free.back());
+      pool_->free.pop_back();
     }
-  auto s = std::make_shared<Snapshot>();
+  }
+  if (s) {
+    s->particles.clear();
+    s->trajectories.clear();
+    s->diagnostics.clear();
+  } else {
+    s = std::make_unique<Snapshot>();
+  }
+  // The render thread or the field writer drops the last reference; the deleter hands
+  // the snapshot back under the pool's lock, which orders their reads before our writes.
   constexpr std::size_t kKept = 3;  // the render buffer's two slots and the one being drawn
-  if (recycled_.size() < kKept) recycled_.push_back(s);
-  return s;
+  return std::shared_ptr<Snapshot>(s.release(), [pool = pool_](Snapshot* done) {
+    std::unique_ptr<Snapshot> owned(done);
+    std::lock_guard lock(pool->mutex);
+    if (pool->free.size() < kKept) pool->free.push_back(std::move(owned));
+  });
 }
 
 std::shared_ptr<Snapshot> Simulation::snapshot(const SnapshotRequest& request) const {

@@ -3,6 +3,7 @@
 // (immersed bodies, particles). Knows nothing about files or rendering; it answers
 // snapshot requests and reports its health. Lattice units throughout.
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -53,9 +54,14 @@ class Simulation {
   std::vector<std::unique_ptr<SimulationModule>> modules_;
   std::unique_ptr<Lattice> lattice_;
   mutable std::vector<std::vector<Eigen::Vector2d>> trajectories_;
-  // Snapshots handed out before. Fresh field buffers cost page faults and zero-filling:
-  // a 1024^2 snapshot took 21 ms with them, 9 ms without.
-  mutable std::vector<std::shared_ptr<Snapshot>> recycled_;
+  // Snapshots whose last holder let go come back here to be refilled: fresh field
+  // buffers cost page faults and zero-filling (a 1024^2 snapshot took 21 ms, 8 ms reused).
+  // Shared with the snapshots' deleters, which may run on another thread after we are gone.
+  struct SnapshotPool {
+    std::mutex mutex;
+    std::vector<std::unique_ptr<Snapshot>> free;
+  };
+  std::shared_ptr<SnapshotPool> pool_ = std::make_shared<SnapshotPool>();
   MacroFields previous_;
 };
 

@@ -92,8 +92,7 @@ TEST(FieldPass, SnapshotsAreRecycledOnlyWhenNobodyHoldsThem) {
   EXPECT_NE(second.get(), first.get());
   EXPECT_NE(second->temperature.data(), first_buffer);
 
-  first.reset();
-  second.reset();
+  first.reset();  // back to the pool; `second` is still held
   sim.step();
   SnapshotRequest temperature_only;
   temperature_only.temperature = true;
