@@ -4,12 +4,15 @@
 // asked for, and never be refilled while somebody still holds it.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
+#include <thread>
 
 #include "io/units.hpp"
 #include "lattice/lattice.hpp"
 #include "sim/simulation.hpp"
+#include "sim/snapshot_buffer.hpp"
 #include "util/core_share.hpp"
 
 #ifdef _OPENMP
@@ -108,6 +111,50 @@ TEST(FieldPass, SnapshotsAreRecycledOnlyWhenNobodyHoldsThem) {
   EXPECT_TRUE(third->uy.empty());
   EXPECT_TRUE(third->density.empty());
   EXPECT_TRUE(third->diagnostics.empty());
+}
+
+TEST(FieldPass, RecycledSnapshotsAreNeverRefilledWhileASlowConsumerReadsThem) {
+  // The run loop's handoff with real Simulation snapshots: the consumer thread drops the
+  // last reference (the deleter recycles on that thread) while the simulation refills.
+  // Each snapshot carries its own mean temperature, computed from the same field in the
+  // same pass; a snapshot refilled under the reader would disagree with it. Also run
+  // under ThreadSanitizer (-DTHERMOSED_TSAN=ON -DTHERMOSED_WITH_RENDER=OFF).
+  CaseSpec spec;
+  spec.name = "handoff";
+  spec.nx = 48;
+  spec.ny = 32;
+  spec.fluid.units = UnitSystem::Lattice;
+  spec.fluid.tau = 0.8;
+  spec.heat.enabled = true;
+  spec.heat.tau = 0.6;
+  Simulation sim(spec, convertUnits(spec));
+  sim.lattice().initialize(swirl);
+  SnapshotRequest request;
+  request.temperature = true;
+  request.diagnostics = true;
+  SnapshotBuffer buffer(SnapshotBuffer::Mode::LatestOnly, 2);
+  long seen = 0, torn = 0, last_step = -1;
+  std::thread consumer([&] {
+    while (auto s = buffer.take()) {
+      double sum = 0;
+      for (double t : s->temperature) sum += t;
+      std::this_thread::sleep_for(std::chrono::microseconds(300));  // a slow renderer
+      double again = 0;
+      for (double t : s->temperature) again += t;
+      const double mean = s->diagnostics.at("mean_temperature");
+      if (again != sum || std::abs(sum / s->temperature.size() - mean) > 1e-12 || s->step <= last_step) ++torn;
+      last_step = s->step;
+      ++seen;
+    }
+  });
+  for (int k = 0; k < 400; ++k) {
+    sim.step();
+    buffer.publish(sim.snapshot(request));
+  }
+  buffer.close();
+  consumer.join();
+  EXPECT_GT(seen, 10);
+  EXPECT_EQ(torn, 0);
 }
 
 TEST(CoreShare, EachLeaseTakesOneSimulationThreadDownToOne) {
