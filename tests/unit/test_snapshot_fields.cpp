@@ -32,6 +32,21 @@ NodeMoments swirl(int x, int y) {
   return m;
 }
 
+// A lattice-unit thermal case of nx x ny nodes, started from the swirl.
+std::unique_ptr<Simulation> thermalSimulation(const char* name, int nx, int ny, double tau_g) {
+  CaseSpec spec;
+  spec.name = name;
+  spec.nx = nx;
+  spec.ny = ny;
+  spec.fluid.units = UnitSystem::Lattice;
+  spec.fluid.tau = 0.8;
+  spec.heat.enabled = true;
+  spec.heat.tau = tau_g;
+  auto sim = std::make_unique<Simulation>(spec, convertUnits(spec));
+  sim->lattice().initialize(swirl);
+  return sim;
+}
+
 }  // namespace
 
 TEST(FieldPass, RowWiseMomentsEqualPerNodeMomentsOnBothParities) {
@@ -76,16 +91,9 @@ TEST(FieldPass, RowWiseMomentsEqualPerNodeMomentsOnBothParities) {
 }
 
 TEST(FieldPass, SnapshotsAreRecycledOnlyWhenNobodyHoldsThem) {
-  CaseSpec spec;
-  spec.name = "recycle";
-  spec.nx = 24;
-  spec.ny = 16;
-  spec.fluid.units = UnitSystem::Lattice;
-  spec.fluid.tau = 0.8;
-  spec.heat.enabled = true;
-  spec.heat.tau = 0.8;
-  Simulation sim(spec, convertUnits(spec));
-  sim.lattice().initialize(swirl);
+  constexpr int nx = 24, ny = 16;
+  auto owner = thermalSimulation("recycle", nx, ny, 0.8);
+  Simulation& sim = *owner;
   SnapshotRequest all;
   all.velocity = all.temperature = all.density = true;
 
@@ -103,9 +111,9 @@ TEST(FieldPass, SnapshotsAreRecycledOnlyWhenNobodyHoldsThem) {
   // The freed snapshot's buffer is reused, and refilled with the state after the step.
   EXPECT_EQ(third->temperature.data(), first_buffer);
   EXPECT_EQ(third->step, 1);
-  for (int y = 0; y < spec.ny; ++y)
-    for (int x = 0; x < spec.nx; ++x)
-      ASSERT_DOUBLE_EQ(third->temperature[y * spec.nx + x], sim.lattice().momentsAt(x, y).T);
+  for (int y = 0; y < ny; ++y)
+    for (int x = 0; x < nx; ++x)
+      ASSERT_DOUBLE_EQ(third->temperature[y * nx + x], sim.lattice().momentsAt(x, y).T);
   // Fields not asked for this time are empty, as the Snapshot contract says.
   EXPECT_TRUE(third->ux.empty());
   EXPECT_TRUE(third->uy.empty());
@@ -119,16 +127,8 @@ TEST(FieldPass, RecycledSnapshotsAreNeverRefilledWhileASlowConsumerReadsThem) {
   // Each snapshot carries its own mean temperature, computed from the same field in the
   // same pass; a snapshot refilled under the reader would disagree with it. Also run
   // under ThreadSanitizer (-DTHERMOSED_TSAN=ON -DTHERMOSED_WITH_RENDER=OFF).
-  CaseSpec spec;
-  spec.name = "handoff";
-  spec.nx = 48;
-  spec.ny = 32;
-  spec.fluid.units = UnitSystem::Lattice;
-  spec.fluid.tau = 0.8;
-  spec.heat.enabled = true;
-  spec.heat.tau = 0.6;
-  Simulation sim(spec, convertUnits(spec));
-  sim.lattice().initialize(swirl);
+  auto owner = thermalSimulation("handoff", 48, 32, 0.6);
+  Simulation& sim = *owner;
   SnapshotRequest request;
   request.temperature = true;
   request.diagnostics = true;
