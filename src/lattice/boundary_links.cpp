@@ -1,5 +1,7 @@
 #include "lattice/boundary_links.hpp"
 
+#include <algorithm>
+
 #include "lattice/d2q9.hpp"
 
 namespace thermosed {
@@ -82,7 +84,9 @@ BoundaryLinks buildBoundaryLinks(int nx, int ny, const DomainBoundaries& b, bool
           }
           case FlowBoundaryKind::Outflow: {
             fl.rule = LinkRule::PressureOutlet;
-            fl.source = idx(gx + nxn, gy + nyn);  // first interior layer, same row or column
+            // First interior layer, same row or column; a corner ghost (two outflow sides, or
+            // outflow next to a periodic side) takes the nearest interior node, not a ghost.
+            fl.source = idx(std::clamp(gx + nxn, 0, nx - 1), std::clamp(gy + nyn, 0, ny - 1));
             break;
           }
         }
