@@ -142,28 +142,40 @@ std::vector<CheckResult> ibmAnnulusConductionChecks(const ValidationContext& ctx
 
 std::vector<CheckResult> ibmCylinderDragChecks(const ValidationContext& ctx) {
   std::vector<CheckResult> out;
+  // Old domain, Re 20: L_w/D = 1.230 at D = 10, 1.001 at D = 40, i.e. 0.925 + 3.05/D: a wake about
+  // 3 nodes too long at any D (diffuse interface, first order). The new domain takes only 1.7% off (D = 10).
+  const std::string kWakeNote = "resolution-limited: the diffuse interface lengthens the wake by ~3 nodes";
   const char* src = "physics.md Sec. 6.4 bands [C: cylinder-validation docstring; Dennis & Chang 1970, Fornberg 1980, "
                     "Coutanceau & Bouard 1977]";
   for (double Re : {20.0, 40.0}) {
     CylinderFlowParams p;
     p.reynolds = Re;
-    p.diameter = ctx.quick ? 10 : 40;  // D = 20 gives Cd +8.9% (Re 20), +8.4% (Re 40)
+    p.diameter = ctx.quick ? 10 : 40;  // D = 20 gave Cd +8.9% (Re 20), +8.4% (Re 40) in the old domain
+    // Domain 40 D x 30 D (blockage 3.3%), centre 20 D from the inlet, open sides (p = p_inf).
+    // The low-Re far field decays slowly (Oseen, ~1/r). Against a 160 D x 120 D domain, centre
+    // 40 D from the inlet (D = 5; Cd 2.397 open sides / 2.402 walls at Re 20, 1.809 at Re 40):
+    // old set-up (centre 10 D, sides moving with the stream) +7.8% / +7.4%; centre 20 D with
+    // moving sides +4.7% (Re 20); centre 20 D with open sides +0.2% / +0.2%, at the old node
+    // count. The inlet's excess and the open sides' deficit largely cancel here; the outlet at
+    // 20 or 30 D behind the centre makes no difference.
     p.length = 40.0;
-    p.height = 30.0;  // blockage 3.3 %
-    p.upstream = 10.0;
+    p.height = 30.0;
+    p.upstream = 20.0;
+    p.open_sides = true;
     p.steady_tolerance = 1e-5;
     const CylinderFlowResult r = runCylinderFlow(p);
-    const std::string res = fmt("D = %g, %g x %g nodes, U = 0.1, cosine4, explicit single pass, %g steps", p.diameter,
-                                r.nx, r.ny, r.steps);
+    const std::string res = fmt("D = %g, %g x %g nodes, centre 20 D from the inlet, open sides, U = 0.1, cosine4, "
+                                "explicit single pass, %g steps",
+                                p.diameter, r.nx, r.ny, r.steps);
     const std::string n = "ibm.cylinder.re" + std::to_string(static_cast<int>(Re));
     if (Re == 20.0) {
       out.push_back(check(n + ".cd", r.cd, 2.045, 0.045, K::Within, src, res + "; band 2.00-2.09"));
       out.push_back(check(n + ".recirculation_length", r.recirculation, 0.925, 0.015, K::Within, src,
-                          res + "; band L_w/D 0.91-0.94"));
+                          res + "; band L_w/D 0.91-0.94; " + kWakeNote));
     } else {
       out.push_back(check(n + ".cd", r.cd, 1.54, 0.04, K::Within, src, res + "; band 1.50-1.58"));
       out.push_back(check(n + ".recirculation_length", r.recirculation, 2.225, 0.125, K::Within, src,
-                          res + "; band L_w/D 2.10-2.35"));
+                          res + "; band L_w/D 2.10-2.35; " + kWakeNote));
     }
   }
   return out;

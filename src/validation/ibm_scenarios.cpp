@@ -81,6 +81,10 @@ CylinderFlowResult runCylinderFlow(const CylinderFlowParams& p) {
                           p.schaefer_turek};
   b.flowAt(Side::Right).kind = FlowBoundaryKind::Outflow;
   for (Side s : {Side::Bottom, Side::Top}) {
+    if (!p.schaefer_turek && p.open_sides) {
+      b.flowAt(s).kind = FlowBoundaryKind::Outflow;  // p = p_inf; heat: zero gradient (the default)
+      continue;
+    }
     b.flowAt(s).kind = FlowBoundaryKind::Wall;
     b.flowAt(s).velocity = p.schaefer_turek ? Eigen::Vector2d::Zero() : Eigen::Vector2d(U, 0.0);  // free stream
     if (!p.schaefer_turek) b.thermalAt(s) = {ThermalBoundaryKind::FixedTemperature, 0.0, 0.0};

@@ -15,8 +15,11 @@ struct CylinderFlowParams {
   int diameter = 20;           // D [nodes]
   double velocity = 0.1;       // U [lattice]
   // Unconfined: domain length x height in diameters, centre `upstream` diameters from the inlet;
-  // top and bottom move with the free stream (moving walls), outlet zero-gradient.
+  // pressure outlet. Top and bottom: walls moving with the free stream, or (open_sides) the same
+  // pressure condition as the outlet, rho = 1 with the velocity extrapolated, so that the fluid
+  // the wake displaces can leave sideways as it does in an unbounded stream.
   double length = 40.0, height = 20.0, upstream = 10.0;
+  bool open_sides = false;
   // Schaefer & Turek 1996 2D-1: channel 22 D x 4.1 D, centre (2 D, 2 D) from the lower-left
   // corner, no-slip walls, parabolic inlet with peak 1.5 U (physics.md Sec. 6.4).
   bool schaefer_turek = false;
