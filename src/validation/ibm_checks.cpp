@@ -202,21 +202,27 @@ std::vector<CheckResult> ibmHeatedCylinderChecks(const ValidationContext& ctx) {
     p.reynolds = Res[i];
     p.prandtl = 0.7;
     p.diameter = ctx.quick ? 10 : 20;
+    // The domain of ibm-cylinder (see there). At D = 10, Re 40 the old one (40 D x 20 D, centre
+    // 10 D from the inlet, sides moving with the stream at T = 0) gave Dirichlet Nu 3.372 and
+    // Cd 1.771; this one 3.310 (-1.8%) and 1.643. Sides: open, zero temperature gradient.
     p.length = 40.0;
-    p.height = 20.0;
-    p.upstream = 10.0;
+    p.height = 30.0;
+    p.upstream = 20.0;
+    p.open_sides = true;
     p.steady_tolerance = 1e-5;
     p.thermal = ThermalCondition::Dirichlet;
     const CylinderFlowResult d = runCylinderFlow(p);
     p.thermal = ThermalCondition::Neumann;
     const CylinderFlowResult n = runCylinderFlow(p);
-    const std::string res = fmt("D = %g, %g x %g nodes, Pr = 0.7, U = 0.1, cosine4, single pass", p.diameter, d.nx, d.ny);
+    const std::string res = fmt("D = %g, %g x %g nodes, centre 20 D from the inlet, open sides, Pr = 0.7, U = 0.1, "
+                                "cosine4, single pass",
+                                p.diameter, d.nx, d.ny);
     const std::string tag = "ibm.heated_cylinder.re" + std::to_string(static_cast<int>(Res[i]));
     CheckResult c = check(tag + ".dirichlet.nusselt", d.nusselt, bharti[i], 0.03, K::RelativeError,
                           "Bharti, Chhabra & Eswaran 2007 [R] (physics.md Sec. 5.1)",
                           res + fmt("; Lange-Durst-Breuer 1998 correlation %.3f (error %.1f%%); Cd %.4f", ldb[i],
                                     100.0 * (d.nusselt / ldb[i] - 1.0), d.cd));
-    // Not disputed when missed: Nu still falls by about 0.7% per doubling of D here (Re = 20:
+    // Not disputed when missed: Nu still falls by about 0.7% per doubling of D (old domain, Re 20:
     // 2.5562 at D = 10, 2.5385 at D = 20), so a miss is the resolution's, not the reference's.
     c.note += "; resolution-limited: Nu falls ~0.7% per doubling of D (ibm-convergence)";
     out.push_back(c);
