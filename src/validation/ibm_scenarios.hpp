@@ -18,8 +18,11 @@ struct CylinderFlowParams {
   // `velocity` is then ignored. 0: U = `velocity` and tau_f = 3 U D / Re + 1/2 (acoustic scaling).
   double tau_f = 0.0;
   // Unconfined: domain length x height in diameters, centre `upstream` diameters from the inlet;
-  // top and bottom move with the free stream (moving walls), outlet zero-gradient.
+  // pressure outlet. Top and bottom: walls moving with the free stream, or (open_sides) the same
+  // pressure condition as the outlet, rho = 1 with the velocity extrapolated, so that the fluid
+  // the wake displaces can leave sideways as it does in an unbounded stream.
   double length = 40.0, height = 20.0, upstream = 10.0;
+  bool open_sides = false;
   // Schaefer & Turek 1996 2D-1: channel 22 D x 4.1 D, centre (2 D, 2 D) from the lower-left
   // corner, no-slip walls, parabolic inlet with peak 1.5 U (physics.md Sec. 6.4).
   bool schaefer_turek = false;
