@@ -16,8 +16,10 @@ struct CheckResult {
   std::string source;     // where the reference comes from
   // How the check passes: RelativeError: |value - reference| / |reference| <= tolerance;
   // Below: value <= tolerance (error norms; reference is the target 0);
-  // Within: reference - tolerance <= value <= reference + tolerance (bands, orders).
-  enum class Kind { RelativeError, Below, Within } kind = Kind::RelativeError;
+  // Within: reference - tolerance <= value <= reference + tolerance (bands, orders);
+  // Report: a figure the issue asks to be run and shown, with no reference to hold it
+  // to; it counts as reported, not passed, and fails only when it is not finite.
+  enum class Kind { RelativeError, Below, Within, Report } kind = Kind::RelativeError;
   bool disputed = false;  // reference is a reconstruction marked [R] and the converged result disagrees
   std::string note;
   double relError() const;

@@ -268,7 +268,7 @@ std::vector<CheckResult> ibmKuehnGoldsteinChecks(const ValidationContext& ctx) {
     // prescribed heat, q 2 pi R_i, whatever the convection does.
     p.inner = ThermalCondition::Neumann;
     const AnnulusResult n = runAnnulus(p);
-    out.push_back(check(tag + ".neumann.theta_inner_reported", n.theta_inner, n.theta_inner, 0.0, K::Within,
+    out.push_back(check(tag + ".neumann.theta_inner_reported", n.theta_inner, 0.0, 0.0, K::Report,
                         "report only (Hu et al. 2015 [R] gives no numbers): inner theta_i = (T_i - T_o) k / (q L)",
                         fmt("conduction value 0.5972; fluid-side gradient %.5f vs prescribed %.5f; %g steps",
                             n.gradient_achieved, n.gradient_prescribed, n.steps)));

@@ -26,6 +26,7 @@ const char* kindSymbol(CheckResult::Kind k) {
     case CheckResult::Kind::RelativeError: return "rel";
     case CheckResult::Kind::Below: return "<=";
     case CheckResult::Kind::Within: return "+-";
+    case CheckResult::Kind::Report: return "";
   }
   return "?";
 }
@@ -49,7 +50,7 @@ int validateCommand(const ValidateOptions& options) {
   std::filesystem::create_directories(options.out_dir);
   ValidationContext ctx{options.out_dir, false};
   Json report = Json::array();
-  int failed = 0, total = 0;
+  int failed = 0, total = 0, reported = 0;
   for (const auto& g : groups) {
     if (!selected(g, options.names)) continue;
     const auto t0 = std::chrono::steady_clock::now();
@@ -63,8 +64,10 @@ int validateCommand(const ValidateOptions& options) {
     for (const auto& r : results) {
       ++total;
       const bool ok = r.passed();
+      const bool report_only = r.kind == CheckResult::Kind::Report;
       if (!ok) ++failed;
-      if (options.json) {
+      if (ok && report_only) ++reported;
+      {
         Json o = Json::object();
         o["name"] = r.name;
         o["group"] = g.name;
@@ -74,11 +77,17 @@ int validateCommand(const ValidateOptions& options) {
         o["tolerance"] = r.tolerance;
         o["kind"] = kindSymbol(r.kind);
         o["passed"] = ok;
+        o["report_only"] = report_only;
         o["disputed"] = r.disputed;
         o["source"] = r.source;
         o["note"] = r.note;
         report.push_back(o);
-      } else {
+      }
+      if (!options.json && report_only) {
+        std::printf("%-52s %13.6g %13s %10s %2s %9s  %s\n", r.name.c_str(), r.value, "-", "-", "", "-",
+                    ok ? "report" : "FAIL (not finite)");
+        std::printf("    source: %s%s%s\n", r.source.c_str(), r.note.empty() ? "" : "; ", r.note.c_str());
+      } else if (!options.json) {
         std::printf("%-52s %13.6g %13.6g %10.3g %2s %9.3g  %s%s\n", r.name.c_str(), r.value, r.reference, r.relError(),
                     kindSymbol(r.kind), r.tolerance, ok ? "pass" : "FAIL", r.disputed ? " (disputed reference)" : "");
         std::printf("    source: %s%s%s\n", r.source.c_str(), r.note.empty() ? "" : "; ", r.note.c_str());
@@ -88,7 +97,8 @@ int validateCommand(const ValidateOptions& options) {
   if (options.json) {
     std::cout << report.dump() << "\n";
   } else {
-    std::printf("\n%d passed, %d failed\n", total - failed, failed);
+    std::printf("\n%d passed, %d failed, %d reported without a reference\n", total - failed - reported, failed,
+                reported);
   }
   writeFileAtomically(std::filesystem::path(options.out_dir) / "validation.json", report.dump());
   return failed == 0 ? 0 : 1;
