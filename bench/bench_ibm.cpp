@@ -3,6 +3,8 @@
 // itself is printed by `thermosed bench ibm`, src/ibm/ibm_bench.cpp).
 #include <benchmark/benchmark.h>
 
+#include <memory>
+
 #include "ibm/immersed_bodies.hpp"
 #include "lattice/lattice.hpp"
 
@@ -38,29 +40,33 @@ void BM_StepWithoutBody(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 400000);
 }
 
+// The lattice with one immersed cylinder, set up as the time loop does (module.hpp).
+struct CylinderScene {
+  LatticeConfig cfg;
+  ImmersedBodies ibm;
+  std::unique_ptr<Lattice> lat;
+  explicit CylinderScene(bool thermal) : cfg(config(thermal)), ibm({cylinder(thermal)}, cfg) {
+    ibm.requireFields(cfg);
+    lat = Lattice::create(cfg);
+    lat->initialize([](int, int) { return NodeMoments{1.0, 0.05, 0.0, 0.0}; });
+  }
+};
+
 void BM_StepWithCylinder(benchmark::State& state) {
-  LatticeConfig cfg = config(state.range(0));
-  ImmersedBodies ibm({cylinder(state.range(0))}, cfg);
-  ibm.requireFields(cfg);
-  auto lat = Lattice::create(cfg);
-  lat->initialize([](int, int) { return NodeMoments{1.0, 0.05, 0.0, 0.0}; });
+  CylinderScene scene(state.range(0));
   for (auto _ : state) {
-    ibm.beforeCollision(*lat);
-    lat->advance(1);
-    ibm.afterStep(*lat);
+    scene.ibm.beforeCollision(*scene.lat);
+    scene.lat->advance(1);
+    scene.ibm.afterStep(*scene.lat);
   }
   state.SetItemsProcessed(state.iterations() * 400000);
 }
 
 void BM_ImmersedBoundaryOnly(benchmark::State& state) {
-  LatticeConfig cfg = config(state.range(0));
-  ImmersedBodies ibm({cylinder(state.range(0))}, cfg);
-  ibm.requireFields(cfg);
-  auto lat = Lattice::create(cfg);
-  lat->initialize([](int, int) { return NodeMoments{1.0, 0.05, 0.0, 0.0}; });
+  CylinderScene scene(state.range(0));
   for (auto _ : state) {
-    ibm.beforeCollision(*lat);
-    ibm.afterStep(*lat);
+    scene.ibm.beforeCollision(*scene.lat);
+    scene.ibm.afterStep(*scene.lat);
   }
 }
 
