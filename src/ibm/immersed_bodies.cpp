@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+
+#include "io/atomic_file.hpp"
 
 namespace thermosed::ibm {
 
@@ -517,14 +518,7 @@ void ImmersedBodies::writeFinalOutputs(const Lattice& lattice, const std::string
          << p.temperature << ',' << p.temperature_extrapolated << ',' << p.gradient << ','
          << b.diag.gradient_prescribed << ',' << p.nusselt << '\n';
     }
-    const fs::path path = fs::path(out_dir) / (b.spec.name + "_surface.csv");
-    const fs::path tmp = fs::path(path.string() + ".tmp");
-    {
-      std::ofstream f(tmp);
-      if (!f) throw std::runtime_error("cannot write " + tmp.string());
-      f << os.str();
-    }
-    fs::rename(tmp, path);
+    writeFileAtomically(fs::path(out_dir) / (b.spec.name + "_surface.csv"), os.str());
   }
 }
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "ibm/delta_kernel.hpp"
+#include "io/atomic_file.hpp"
 #include "validation/ibm_scenarios.hpp"
 #ifdef THERMOSED_WITH_RENDER
 #include "render/line_plot.hpp"
@@ -336,7 +336,7 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
   const double cd_ref = 2.045, nu_ref = 2.4653;  // Dennis & Chang 1970; Bharti et al. 2007 [R]
   if (!ctx.out_dir.empty()) {
     std::filesystem::create_directories(ctx.out_dir);
-    std::ofstream f(std::filesystem::path(ctx.out_dir) / "ibm_convergence.csv");
+    std::ostringstream f;  // written whole, under a temporary name, like every other output file
     f.precision(7);
     f << "# heated cylinder Re = 20, Pr = 0.7, Dirichlet T_w = 1, cosine4; domain 16 D x 8 D (blockage 1/8, side "
          "walls moving at U), centre 5 D from the inlet\n"
@@ -355,6 +355,7 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
         << s.cd_inf << " (" << 100.0 * (s.cd_inf / cd_ref - 1.0) << "% vs unconfined 2.045, Dennis & Chang 1970), "
         << "nusselt " << s.nu_inf << " (" << 100.0 * (s.nu_inf / nu_ref - 1.0)
         << "% vs unconfined 2.4653, Bharti et al. 2007): the blockage, not the grid\n";
+    writeFileAtomically(std::filesystem::path(ctx.out_dir) / "ibm_convergence.csv", f.str());
   }
   std::string plot_note = "; no PNG (built without the render side)";
 #ifdef THERMOSED_WITH_RENDER
