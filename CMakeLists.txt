@@ -71,7 +71,8 @@ if(THERMOSED_WITH_RENDER)
     RenderingContextOpenGL2 ChartsCore ViewsContext2D InteractionStyle
     RenderingFreeType RenderingAnnotation ImagingCore FiltersSources FiltersCore)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-  target_link_libraries(thermosed_core PUBLIC ${VTK_LIBRARIES} PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+  pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # PNG frames: faster than zlib
+  target_link_libraries(thermosed_core PUBLIC ${VTK_LIBRARIES} PkgConfig::OSMESA PkgConfig::DEFLATE ${CMAKE_DL_LIBS})
   target_compile_definitions(thermosed_core PUBLIC THERMOSED_WITH_RENDER=1 THERMOSED_WITH_VTK_IO=1)
 
   # The GL forwarding functions (src/render/gl_forward.cpp) are referenced by nobody

@@ -56,7 +56,15 @@ static void BM_EncodePng(benchmark::State& state) {
   context.render();
   std::vector<std::uint8_t> rgb;
   context.copyRgb(rgb);
-  for (auto _ : state) benchmark::DoNotOptimize(encodePng(rgb.data(), 1280, 720, static_cast<int>(state.range(0))));
+  const auto deflater = state.range(1) ? PngDeflater::Zlib : PngDeflater::Libdeflate;
+  size_t bytes = 0;
+  for (auto _ : state) {
+    const std::string png = encodePng(rgb.data(), 1280, 720, static_cast<int>(state.range(0)), deflater);
+    bytes = png.size();
+    benchmark::DoNotOptimize(png.data());
+  }
+  state.counters["kB"] = static_cast<double>(bytes) / 1024.0;
 }
-BENCHMARK(BM_EncodePng)->Arg(1)->Arg(3)->Arg(6)->Unit(benchmark::kMillisecond);
+// {level, 0 = libdeflate (the frames' encoder) | 1 = zlib (the reference it replaced, level 1)}
+BENCHMARK(BM_EncodePng)->Args({2, 0})->Args({1, 1})->Args({6, 0})->Args({3, 1})->Unit(benchmark::kMillisecond);
 #endif

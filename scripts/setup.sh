@@ -10,7 +10,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 PACKAGES=(cmake g++ make pkg-config libvtk9-dev libeigen3-dev libosmesa6-dev libimgui-dev
           libglfw3-dev libtomlplusplus-dev libcli11-dev libgtest-dev libbenchmark-dev ffmpeg
-          xvfb zlib1g-dev)
+          xvfb zlib1g-dev libdeflate-dev)
 
 usage() {
   echo "usage: scripts/setup.sh run|test" >&2

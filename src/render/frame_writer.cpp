@@ -5,6 +5,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <libdeflate.h>
 #include <zlib.h>
 
 #include <cerrno>
@@ -31,16 +32,16 @@ void putChunk(std::string& out, const char* type, const std::string& data) {
   const size_t start = out.size();
   out.append(type, 4);
   out += data;
-  const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(out.data() + start), static_cast<uInt>(out.size() - start));
+  const std::uint32_t crc = libdeflate_crc32(0, out.data() + start, out.size() - start);
   putU32(out, static_cast<std::uint32_t>(crc));
 }
 
 }  // namespace
 
-std::string encodePng(const std::uint8_t* rgb, int width, int height, int level) {
+std::string encodePng(const std::uint8_t* rgb, int width, int height, int level, PngDeflater deflater) {
   // Filter "Up" on every row: nearly free to compute, and smooth fields and flat
-  // backgrounds turn into long runs of zeros that zlib packs well at low levels.
-  // The scratch buffers live as long as the thread, so frames reuse warm pages.
+  // backgrounds turn into long runs of zeros that the fast deflate levels pack well.
+  // The scratch buffers and the compressor live as long as the thread, so frames reuse warm pages.
   thread_local std::vector<std::uint8_t> filtered;
   thread_local std::string packed;
   const size_t stride = static_cast<size_t>(width) * 3;
@@ -57,12 +58,31 @@ std::string encodePng(const std::uint8_t* rgb, int width, int height, int level)
       for (size_t i = 0; i < stride; ++i) row[1 + i] = static_cast<std::uint8_t>(cur[i] - prev[i]);
     }
   }
-  uLongf packed_size = compressBound(static_cast<uLong>(filtered.size()));
-  packed.resize(packed_size);
-  if (compress2(reinterpret_cast<Bytef*>(packed.data()), &packed_size, filtered.data(),
-                static_cast<uLong>(filtered.size()), level) != Z_OK)
-    throw std::runtime_error("PNG compression failed");
-  packed.resize(packed_size);
+  if (deflater == PngDeflater::Libdeflate) {
+    struct Compressor {
+      libdeflate_compressor* c = nullptr;
+      int level = 0;
+      ~Compressor() { libdeflate_free_compressor(c); }
+    };
+    thread_local Compressor compressor;
+    if (!compressor.c || compressor.level != level) {
+      libdeflate_free_compressor(compressor.c);
+      compressor.c = libdeflate_alloc_compressor(level);
+      compressor.level = level;
+      if (!compressor.c) throw std::runtime_error("PNG compression level " + std::to_string(level) + " is not 1-12");
+    }
+    packed.resize(libdeflate_zlib_compress_bound(compressor.c, filtered.size()));
+    const size_t n = libdeflate_zlib_compress(compressor.c, filtered.data(), filtered.size(), packed.data(), packed.size());
+    if (n == 0) throw std::runtime_error("PNG compression failed");
+    packed.resize(n);
+  } else {
+    uLongf packed_size = compressBound(static_cast<uLong>(filtered.size()));
+    packed.resize(packed_size);
+    if (compress2(reinterpret_cast<Bytef*>(packed.data()), &packed_size, filtered.data(),
+                  static_cast<uLong>(filtered.size()), level) != Z_OK)
+      throw std::runtime_error("PNG compression failed");
+    packed.resize(packed_size);
+  }
 
   std::string png("\x89PNG\r\n\x1a\n", 8);
   std::string header;

@@ -30,10 +30,15 @@ struct RgbFrame {
   long index = 0;  // frame number, used in the PNG name
 };
 
-// A complete PNG file (8-bit RGB) in memory. Level 1-9 as zlib. Frames use 1: on a
-// 1280x720 cavity frame it packs 2.7 MB into 193 kB in 10 ms, where level 3 takes 18 ms
-// for 170 kB and level 6 41 ms for 131 kB (zlib 1.2.13, this machine).
-std::string encodePng(const std::uint8_t* rgb, int width, int height, int level = 1);
+// Which deflate implementation packs a PNG. zlib stays as the reference the benchmark
+// measures libdeflate against.
+enum class PngDeflater { Libdeflate, Zlib };
+
+// A complete PNG file (8-bit RGB) in memory; `level` as the deflater counts it (libdeflate
+// 1-12, zlib 1-9). Frames use libdeflate level 2: on a 1280x720 cavity frame it packs
+// 2.7 MB into 129 kB in 6.6 ms, where zlib level 1 took 9.3 ms for 171 kB (this machine).
+std::string encodePng(const std::uint8_t* rgb, int width, int height, int level = 2,
+                      PngDeflater deflater = PngDeflater::Libdeflate);
 
 // Full path of `name` on $PATH, if it is there and executable.
 std::optional<std::filesystem::path> findOnPath(const std::string& name);
@@ -45,7 +50,7 @@ class FrameWriter {
     std::string movie_path;  // empty: no movie
     int width = 1280, height = 720;
     double fps = 30.0;
-    int png_level = 1;
+    int png_level = 2;  // libdeflate
     CoreShare* cores = nullptr;  // leased while a frame is encoded and written (may be null)
     std::size_t queue = 3;  // frames waiting to be written before push() blocks
   };

@@ -57,6 +57,9 @@ OffscreenContext::OffscreenContext(int width, int height)
   // Frames are read straight from VTK's framebuffer: the blit into the OSMesa buffer was
   // one more full-frame pass (about 6 ms of 26 at 1280x720 on llvmpipe).
   window_->SetFrameBlitModeToNoBlit();
+  // And no copy of the render framebuffer into a display framebuffer at the end of each
+  // frame (colour and depth, about 1 ms): the read-back below reads the render framebuffer.
+  window_->SwapBuffersOff();
   window_->InitializeFromCurrentContext();
   window_->SetIsCurrent(true);
   window_->SetReadyForRendering(true);
@@ -91,8 +94,10 @@ void OffscreenContext::render() {
 void OffscreenContext::copyRgb(std::vector<std::uint8_t>& out) const {
   out.resize(static_cast<size_t>(width_) * height_ * 3);
   std::uint8_t* o = out.data();
-  for (int y = 0; y < height_; ++y)  // top row first, as image files store it
-    for (int x = 0; x < width_; ++x, o += 3) std::memcpy(o, pixel(x, y), 3);
+  for (int y = 0; y < height_; ++y) {  // top row first, as image files store it
+    const std::uint8_t* in = pixel(0, y);
+    for (int x = 0; x < width_; ++x, o += 3, in += 4) o[0] = in[0], o[1] = in[1], o[2] = in[2];
+  }
 }
 
 }  // namespace thermosed

@@ -8,7 +8,6 @@
 #include <vtkGlyph3DMapper.h>
 #include <vtkGlyphSource2D.h>
 #include <vtkImageData.h>
-#include <vtkImageMapToColors.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -110,10 +109,10 @@ struct ViewState {
   std::string wanted;  // what the user asked for
   std::string shown;   // what it shows now
   vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkFloatArray> values;
-  vtkNew<vtkImageData> image;
-  vtkNew<vtkLookupTable> lut;
-  vtkNew<vtkImageMapToColors> colors;
+  std::vector<float> values;               // the field in display units (speed needs a pass of its own)
+  vtkNew<vtkUnsignedCharArray> rgb;        // the field's colours, one RGB triple per node
+  vtkNew<vtkImageData> image;              // nx x ny, scalars = rgb: the texture's input
+  vtkNew<vtkLookupTable> lut;              // the scalar bar's, and the table the field is coloured by
   // The field is one textured quad. vtkImageActor drew the same picture through its
   // image-slice path at a higher cost per covered pixel: two 512^2 views at 1280x720
   // took 13.6 ms of llvmpipe time that way against about 10.5 ms as quads.
@@ -227,22 +226,26 @@ struct ScenePipeline::Impl {
   void setupView(ViewState& v) {
     v.renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
     v.renderer->InteractiveOff();
+    // The backdrop has cleared colour and depth of the whole frame, in the same colour.
+    v.renderer->EraseOff();
     // Plain alpha blending in draw order. Without a pass of its own VTK 9.1 draws
     // translucent props (trails, disc edges) with order-independent translucency,
     // whose extra full-frame buffers cost about 20 ms a frame on llvmpipe; a 2D scene
     // with a fixed depth order does not need it.
     v.renderer->UseDepthPeelingOff();
     v.renderer->SetPass(render_steps);
-    v.values->SetName("field");
-    v.image->GetPointData()->SetScalars(v.values);
+    v.rgb->SetName("field_colors");
+    v.rgb->SetNumberOfComponents(3);
+    v.image->GetPointData()->SetScalars(v.rgb);
     v.map = v.wanted == "temperature" ? ColorMap::Inferno
             : v.wanted == "speed"     ? ColorMap::Viridis
                                       : ColorMap::CoolWarm;
     fillLut(v.lut, v.map);
-    v.colors->SetInputData(v.image);
-    v.colors->SetLookupTable(v.lut);
-    v.colors->SetOutputFormatToRGB();
-    v.texture->SetInputConnection(v.colors->GetOutputPort());
+    // The colours are looked up here, in the pass that reads the snapshot, and reach the
+    // texture as 8-bit RGB: vtkImageMapToColors cost a float copy of the field, a second pass
+    // and threads of its own (2 to 5 ms a frame for two 512^2 views while the simulation ran).
+    v.texture->SetInputData(v.image);
+    v.texture->SetColorModeToDirectScalars();
     v.texture->SetInterpolate(options.interpolate);
     v.texture->RepeatOff();  // clamp: the opposite edge must not bleed into the border cells
     v.texture->EdgeClampOn();
@@ -461,27 +464,28 @@ struct ScenePipeline::Impl {
     v.image->SetDimensions(s.nx, s.ny, 1);
     v.image->SetSpacing(1, 1, 1);
     v.image->SetOrigin(0, 0, 0);
-    v.values->SetNumberOfTuples(static_cast<vtkIdType>(n));
-    float* out = v.values->GetPointer(0);
     double lo, hi;
+    const double* source = nullptr;  // the field itself, when no conversion is needed
+    double scale = 1.0;              // display units per stored unit
     if (shown == "temperature") {
       lo = INFINITY, hi = -INFINITY;
       for (size_t i = 0; i < n; ++i) {
         const double t = s.temperature[i];
-        out[i] = static_cast<float>(t);
         if (std::isfinite(t)) lo = std::min(lo, t), hi = std::max(hi, t);
       }
+      source = s.temperature.data();
     } else if (shown == "vorticity") {
-      const double c = 1.0 / s.dt;
-      for (size_t i = 0; i < n; ++i) out[i] = static_cast<float>(s.vorticity[i] * c);
-      hi = robustAbsMax(s.vorticity) * c;  // centred at zero: the diverging map's grey is "no rotation"
+      scale = 1.0 / s.dt;
+      hi = robustAbsMax(s.vorticity) * scale;  // centred at zero: the diverging map's grey is "no rotation"
       lo = -hi;
+      source = s.vorticity.data();
     } else {
       const double c = s.dx / s.dt;
+      v.values.resize(n);
       lo = 0, hi = 0;
       for (size_t i = 0; i < n; ++i) {
         const double u = std::sqrt(s.ux[i] * s.ux[i] + s.uy[i] * s.uy[i]) * c;
-        out[i] = static_cast<float>(u);
+        v.values[i] = static_cast<float>(u);
         if (std::isfinite(u)) hi = std::max(hi, u);
       }
     }
@@ -492,8 +496,33 @@ struct ScenePipeline::Impl {
       hi = hi + pad;
     }
     setRange(v, lo, hi);
-    v.values->Modified();
+    v.rgb->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    if (source)
+      colorize(v, source, n, scale);
+    else
+      colorize(v, v.values.data(), n, 1.0);
+    v.rgb->Modified();
     v.image->Modified();
+  }
+
+  // The lookup vtkLookupTable would do (linear, clamped to the table's range, NaN in its NaN
+  // colour), so the field and its scalar bar agree to the entry.
+  template <typename T>
+  static void colorize(ViewState& v, const T* values, size_t n, double scale) {
+    double range[2];
+    v.lut->GetTableRange(range);
+    const int entries = static_cast<int>(v.lut->GetNumberOfTableValues());
+    const unsigned char* table = v.lut->GetPointer(0);  // RGBA per entry
+    const unsigned char* nan_rgba = v.lut->GetNanColorAsUnsignedChars();
+    const double to_index = scale * entries / (range[1] - range[0]), offset = range[0] / scale;
+    const double last = entries - 1;
+    unsigned char* out = v.rgb->GetPointer(0);
+    for (size_t i = 0; i < n; ++i, out += 3) {
+      const double x = (static_cast<double>(values[i]) - offset) * to_index;
+      const unsigned char* c = nan_rgba;
+      if (x == x) c = table + 4 * static_cast<int>(x < 0.0 ? 0.0 : (x > last ? last : x));
+      out[0] = c[0], out[1] = c[1], out[2] = c[2];
+    }
   }
 
   // The bar grows at once to cover new extremes and shrinks slowly, so that a movie does
