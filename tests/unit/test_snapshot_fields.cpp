@@ -4,6 +4,7 @@
 // asked for, and never be refilled while somebody still holds it.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -133,7 +134,8 @@ TEST(FieldPass, RecycledSnapshotsAreNeverRefilledWhileASlowConsumerReadsThem) {
   request.temperature = true;
   request.diagnostics = true;
   SnapshotBuffer buffer(SnapshotBuffer::Mode::LatestOnly, 2);
-  long seen = 0, torn = 0, last_step = -1;
+  std::atomic<long> seen{0};
+  long torn = 0, last_step = -1;
   std::thread consumer([&] {
     while (auto s = buffer.take()) {
       double sum = 0;
@@ -147,13 +149,15 @@ TEST(FieldPass, RecycledSnapshotsAreNeverRefilledWhileASlowConsumerReadsThem) {
       ++seen;
     }
   });
-  for (int k = 0; k < 400; ++k) {
+  // Until the reader has seen 50 snapshots, not a fixed step count: on a loaded machine the
+  // reader thread may hardly run while a fixed number of steps goes by.
+  for (long k = 0; k < 400 || (seen < 50 && k < 200000); ++k) {
     sim.step();
     buffer.publish(sim.snapshot(request));
   }
   buffer.close();
   consumer.join();
-  EXPECT_GT(seen, 10);
+  EXPECT_GE(seen, 50);
   EXPECT_EQ(torn, 0);
 }
 
