@@ -71,13 +71,19 @@ int runCli(int argc, char** argv) {
   BenchOptions bench;
   std::string bench_size;
   auto* bench_cmd = app.add_subcommand("bench", "measure performance");
-  bench_cmd->add_option("what", bench.what, "lbm, render or ibm")
-      ->check(CLI::IsMember({"lbm", "render", "ibm"}))
+  bench_cmd->add_option("what", bench.what, "lbm, render, slowdown or ibm")
+      ->check(CLI::IsMember({"lbm", "render", "slowdown", "ibm"}))
       ->capture_default_str();
   bench_cmd->add_flag("--json", bench.json, "print the results as JSON");
   bench_cmd->add_option("--size", bench_size, "lattice size NXxNY (default: per benchmark)")
       ->check(sizeValidator("NXxNY"));
   bench_cmd->add_option("--seconds", bench.seconds, "time per measurement")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  bench_cmd->add_option("--case", bench.case_path, "slowdown: the case whose run is measured")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
+  bench_cmd->add_option("--every", bench.every, "slowdown: steps between frames")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 

@@ -33,6 +33,8 @@ struct BenchOptions {
   bool json = false;
   int nx = 0, ny = 0;  // 0: default sizes
   double seconds = 1.0;
+  std::string case_path = "cases/natural-convection-cavity.toml";  // slowdown: the run to measure
+  int every = 50;                                                  // slowdown: steps between frames
 };
 
 int runCommand(const RunOptions& options);

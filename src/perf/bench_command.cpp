@@ -7,6 +7,7 @@
 #include "ibm/ibm_bench.hpp"
 #include "perf/bench_lbm.hpp"
 #ifdef THERMOSED_WITH_RENDER
+#include "app/bench_slowdown.hpp"
 #include "render/render_bench.hpp"
 #endif
 
@@ -17,10 +18,18 @@ int benchCommand(const BenchOptions& options) {
   if (options.what == "ibm") return ibm::benchIbm(options.json, options.seconds);
 #ifdef THERMOSED_WITH_RENDER
   if (options.what == "render") return benchRender(options.json);
+  if (options.what == "slowdown") {
+    SlowdownOptions s;
+    s.case_path = options.case_path;
+    if (options.nx > 0) s.nx = options.nx, s.ny = options.ny;
+    s.every = options.every;
+    s.json = options.json;
+    return benchSlowdown(s);
+  }
 #endif
   std::cerr << "bench: unknown benchmark '" << options.what << "' (known: lbm, ibm"
 #ifdef THERMOSED_WITH_RENDER
-            << ", render"
+            << ", render, slowdown"
 #endif
             << ")\n";
   return 2;

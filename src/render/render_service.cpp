@@ -137,6 +137,14 @@ void RenderService::finish() {
   }
 }
 
+void RenderService::waitUntilIdle() const {
+  for (;;) {
+    const RenderStats s = stats();
+    if (!s.error.empty() || (s.rendered + s.dropped >= s.published && s.written >= s.rendered)) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+}
+
 RenderStats RenderService::stats() const {
   RenderStats s;
   {

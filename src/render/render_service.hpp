@@ -73,6 +73,11 @@ class RenderService {
   void finish();
 
   RenderStats stats() const;
+
+  // Blocks until every published snapshot has been drawn (or dropped) and written, or a
+  // thread failed. For benchmarks that must not let one frame's work spill into the next
+  // measurement.
+  void waitUntilIdle() const;
   bool everyFrame() const { return buffer_.mode() == SnapshotBuffer::Mode::EveryFrame; }
   int width() const { return width_; }
   int height() const { return height_; }

@@ -292,6 +292,29 @@ TEST(FrameWriter, MovieWithoutFfmpegIsAClearError) {
   ::setenv("PATH", saved.c_str(), 1);
 }
 
+TEST(RenderService, WaitUntilIdleReturnsOnlyWhenEveryFrameIsWritten) {
+  // bench slowdown ends each timed block with waitUntilIdle(): afterwards every published
+  // frame must be on disk, before finish() (live mode: drawn or dropped, then written).
+  const auto dir = freshFolder("idle");
+  RenderSpec spec;
+  spec.particle_color = "fixed";
+  RenderService service(spec, dir.string(), "", 320, 240, false);
+  for (int k = 0; k < 6; ++k) {
+    auto s = std::make_shared<Snapshot>(halfAndHalf());
+    s->step = k;
+    service.publish(s);
+  }
+  service.waitUntilIdle();
+  const RenderStats st = service.stats();
+  EXPECT_EQ(st.published, 6);
+  EXPECT_EQ(st.rendered + st.dropped, 6);
+  EXPECT_EQ(st.written, st.rendered);
+  long pngs = 0;
+  for (const auto& e : fs::directory_iterator(dir)) pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, st.rendered);
+  service.finish();
+}
+
 TEST(RenderService, EveryFrameModeWritesEveryPng) {
   const auto dir = freshFolder("frames");
   RenderSpec spec;
