@@ -27,6 +27,8 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <tuple>
+#include <utility>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -68,7 +70,7 @@ void styleText(vtkTextProperty* p, int size) {
 
 // Symmetric robust extent of |v|: the 99.5th percentile over a strided sample, so that a
 // few singular corner nodes do not wash out the whole vorticity picture.
-double robustAbsMax(const std::vector<double>& v) {
+double robustAbsMax(const std::vector<float>& v) {
   if (v.empty()) return 0.0;
   const size_t stride = std::max<size_t>(1, v.size() / 65536);
   std::vector<double> a;
@@ -109,7 +111,8 @@ struct ViewState {
   std::string wanted;  // what the user asked for
   std::string shown;   // what it shows now
   vtkNew<vtkRenderer> renderer;
-  std::vector<float> values;               // the field in display units (speed needs a pass of its own)
+  std::vector<float> values;               // the displayed field in display units, one per texel
+  std::vector<int> columns;                // the node column each texel column shows
   vtkNew<vtkUnsignedCharArray> rgb;        // the field's colours, one RGB triple per node
   vtkNew<vtkImageData> image;              // nx x ny, scalars = rgb: the texture's input
   vtkNew<vtkLookupTable> lut;              // the scalar bar's, and the table the field is coloured by
@@ -461,33 +464,46 @@ struct ScenePipeline::Impl {
     if (shown.empty()) return;
     v.unit->SetInput(bar_title.c_str());
 
-    v.image->SetDimensions(s.nx, s.ny, 1);
+    // A field with more nodes than its quad has pixels is coloured at the quad's pixel size,
+    // one node per texel (the node nearest the texel's centre): what GL_LINEAR minification
+    // without mipmaps showed anyway, at a fraction of the colouring and upload work. A
+    // 1024^2 field in a 620 px view colours 0.38 M texels instead of 1.05 M nodes.
+    const int tw = texelsAcross(s.nx, v.world_per_pixel), th = texelsAcross(s.ny, v.world_per_pixel);
+    const size_t m = static_cast<size_t>(tw) * static_cast<size_t>(th);
+    v.columns.resize(tw);
+    for (int i = 0; i < tw; ++i)
+      v.columns[i] = tw == s.nx ? i : std::min(s.nx - 1, static_cast<int>((i + 0.5) * s.nx / tw));
+    v.image->SetDimensions(tw, th, 1);
     v.image->SetSpacing(1, 1, 1);
     v.image->SetOrigin(0, 0, 0);
-    double lo, hi;
-    const double* source = nullptr;  // the field itself, when no conversion is needed
-    double scale = 1.0;              // display units per stored unit
-    if (shown == "temperature") {
-      lo = INFINITY, hi = -INFINITY;
-      for (size_t i = 0; i < n; ++i) {
-        const double t = s.temperature[i];
-        if (std::isfinite(t)) lo = std::min(lo, t), hi = std::max(hi, t);
+    v.values.resize(m);
+    // One pass over the sampled nodes: the displayed value (display units) and its range.
+    auto gather = [&](auto value_at) {
+      float* out = v.values.data();
+      double lo = INFINITY, hi = -INFINITY;
+      for (int j = 0; j < th; ++j) {
+        const size_t row = static_cast<size_t>(th == s.ny ? j : std::min(s.ny - 1, static_cast<int>((j + 0.5) * s.ny / th))) *
+                           static_cast<size_t>(s.nx);
+        for (int i = 0; i < tw; ++i, ++out) {
+          const double x = value_at(row + static_cast<size_t>(v.columns[i]));
+          *out = static_cast<float>(x);
+          if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+        }
       }
-      source = s.temperature.data();
+      return std::pair{lo, hi};
+    };
+    double lo, hi;
+    if (shown == "temperature") {
+      std::tie(lo, hi) = gather([&](size_t k) { return s.temperature[k]; });
     } else if (shown == "vorticity") {
-      scale = 1.0 / s.dt;
-      hi = robustAbsMax(s.vorticity) * scale;  // centred at zero: the diverging map's grey is "no rotation"
+      const double c = 1.0 / s.dt;
+      gather([&](size_t k) { return s.vorticity[k] * c; });
+      hi = robustAbsMax(v.values);  // centred at zero: the diverging map's grey is "no rotation"
       lo = -hi;
-      source = s.vorticity.data();
     } else {
       const double c = s.dx / s.dt;
-      v.values.resize(n);
-      lo = 0, hi = 0;
-      for (size_t i = 0; i < n; ++i) {
-        const double u = std::sqrt(s.ux[i] * s.ux[i] + s.uy[i] * s.uy[i]) * c;
-        v.values[i] = static_cast<float>(u);
-        if (std::isfinite(u)) hi = std::max(hi, u);
-      }
+      std::tie(lo, hi) = gather([&](size_t k) { return std::sqrt(s.ux[k] * s.ux[k] + s.uy[k] * s.uy[k]) * c; });
+      lo = 0;
     }
     if (!(lo <= hi)) lo = 0, hi = 1;  // all NaN
     if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
@@ -496,25 +512,28 @@ struct ScenePipeline::Impl {
       hi = hi + pad;
     }
     setRange(v, lo, hi);
-    v.rgb->SetNumberOfTuples(static_cast<vtkIdType>(n));
-    if (source)
-      colorize(v, source, n, scale);
-    else
-      colorize(v, v.values.data(), n, 1.0);
+    v.rgb->SetNumberOfTuples(static_cast<vtkIdType>(m));
+    colorize(v, v.values.data(), m);
     v.rgb->Modified();
     v.image->Modified();
   }
 
+  // Texels along an axis of `nodes` nodes drawn at `nodes_per_pixel`: one per node, or one
+  // per pixel when the nodes are finer than the pixels.
+  static int texelsAcross(int nodes, double nodes_per_pixel) {
+    if (!(nodes_per_pixel > 1.0)) return nodes;
+    return std::clamp(static_cast<int>(std::ceil(nodes / nodes_per_pixel)), 1, nodes);
+  }
+
   // The lookup vtkLookupTable would do (linear, clamped to the table's range, NaN in its NaN
   // colour), so the field and its scalar bar agree to the entry.
-  template <typename T>
-  static void colorize(ViewState& v, const T* values, size_t n, double scale) {
+  static void colorize(ViewState& v, const float* values, size_t n) {
     double range[2];
     v.lut->GetTableRange(range);
     const int entries = static_cast<int>(v.lut->GetNumberOfTableValues());
     const unsigned char* table = v.lut->GetPointer(0);  // RGBA per entry
     const unsigned char* nan_rgba = v.lut->GetNanColorAsUnsignedChars();
-    const double to_index = scale * entries / (range[1] - range[0]), offset = range[0] / scale;
+    const double to_index = entries / (range[1] - range[0]), offset = range[0];
     const double last = entries - 1;
     unsigned char* out = v.rgb->GetPointer(0);
     for (size_t i = 0; i < n; ++i, out += 3) {

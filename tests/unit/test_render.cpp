@@ -155,6 +155,35 @@ TEST(ScenePipeline, FieldColoursAndParticlesLandWhereExpected) {
   EXPECT_NEAR(run, 8 * pixels_per_node - 4, 3.0);
 }
 
+TEST(ScenePipeline, FieldFinerThanThePixelsIsColouredWhereItsNodesAre) {
+  // 1200 x 900 nodes in a 320 x 240 frame: about 4.5 nodes per pixel, so the field is
+  // coloured at the view's pixel size (one node per texel). A ramp T = x / 1199 with a hot
+  // band at 600 <= x < 700 must still show each node's own colour where that node is drawn.
+  OffscreenContext ctx(320, 240);
+  SceneOptions o;
+  o.views = {"temperature"};
+  o.interpolate = false;
+  ScenePipeline scene(ctx.window(), o);
+  Snapshot s;
+  s.nx = 1200;
+  s.ny = 900;
+  s.thermal = true;
+  s.temperature.resize(static_cast<size_t>(s.nx) * s.ny);
+  auto T = [](int x) { return x >= 600 && x < 700 ? 1.0 : 0.8 * x / 1199.0; };
+  for (int j = 0; j < s.ny; ++j)
+    for (int i = 0; i < s.nx; ++i) s.temperature[static_cast<size_t>(j) * s.nx + i] = T(i);
+  scene.update(s);
+  ctx.render();
+  ASSERT_DOUBLE_EQ(scene.viewRange(0)[1], 1.0);
+  // 593/607 and 693/707 sit 7 nodes from the band edges: a texel showing a node more than
+  // about 3 nodes (half a texel and half a pixel) from where it is drawn fails here.
+  for (int x : {30, 300, 593, 607, 650, 693, 707, 900, 1170}) {
+    const auto p = scene.latticeToPixel(0, x, 450);
+    // One texel spans ~4.5 nodes: 0.3% of the ramp, about one of the 256 table entries.
+    EXPECT_TRUE(near(pixel(ctx, p[0], p[1]), colorAt8(ColorMap::Inferno, T(x)), 8)) << "node column " << x;
+  }
+}
+
 TEST(ScenePipeline, TrajectoriesAreDrawnAsLines) {
   OffscreenContext ctx(320, 240);
   SceneOptions o;
