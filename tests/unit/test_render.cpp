@@ -81,6 +81,15 @@ fs::path freshFolder(const std::string& name) {
   return dir;
 }
 
+// Hands `count` copies of the known scene to the service, steps 0 .. count - 1.
+void publishKnownScene(RenderService& service, int count) {
+  for (int k = 0; k < count; ++k) {
+    auto s = std::make_shared<Snapshot>(halfAndHalf());
+    s->step = k;
+    service.publish(s);
+  }
+}
+
 }  // namespace
 
 TEST(OffscreenContext, ForwardingIsLinkedAndViewportsRender) {
@@ -328,11 +337,7 @@ TEST(RenderService, WaitUntilIdleReturnsOnlyWhenEveryFrameIsWritten) {
   RenderSpec spec;
   spec.particle_color = "fixed";
   RenderService service(spec, dir.string(), "", 320, 240, false);
-  for (int k = 0; k < 6; ++k) {
-    auto s = std::make_shared<Snapshot>(halfAndHalf());
-    s->step = k;
-    service.publish(s);
-  }
+  publishKnownScene(service, 6);
   service.waitUntilIdle();
   const RenderStats st = service.stats();
   EXPECT_EQ(st.published, 6);
@@ -351,11 +356,7 @@ TEST(RenderService, EveryFrameModeWritesEveryPng) {
   {
     RenderService service(spec, dir.string(), "", 320, 240, true);
     EXPECT_TRUE(service.request().temperature);
-    for (int k = 0; k < 4; ++k) {
-      auto s = std::make_shared<Snapshot>(halfAndHalf());
-      s->step = k;
-      service.publish(s);
-    }
+    publishKnownScene(service, 4);
     service.finish();
     const RenderStats st = service.stats();
     EXPECT_EQ(st.published, 4);
