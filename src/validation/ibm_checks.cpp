@@ -143,9 +143,17 @@ std::vector<CheckResult> ibmAnnulusConductionChecks(const ValidationContext& ctx
 
 std::vector<CheckResult> ibmCylinderDragChecks(const ValidationContext& ctx) {
   std::vector<CheckResult> out;
-  // Old domain, Re 20: L_w/D = 1.230 at D = 10, 1.001 at D = 40, i.e. 0.925 + 3.05/D: a wake about
-  // 3 nodes too long at any D (diffuse interface, first order). The new domain takes only 1.7% off (D = 10).
-  const std::string kWakeNote = "resolution-limited: the diffuse interface lengthens the wake by ~3 nodes";
+  // The wake is a fixed number of nodes too long at every D: in this domain (U = 0.1, cosine4)
+  // L_w = 0.905 D + 3.02 nodes at Re 20 and 2.350 D + 5.54 nodes at Re 40 (D = 10, 20, 40; fit
+  // residuals <= 0.04 node). Not tau or Mach (U 0.1/0.05/0.025 at D = 20: 21.10/20.99/20.99
+  // nodes), not the measurement (an independent centreline scan agrees to 0.001 node); the
+  // kernel accounts for <= 0.9 node (hat2 20.22), multi-direct forcing adds 0.2. A ring pulled
+  // in by 0.5 node, a diagnostic and not used, gives 0.904 (Re 20, D = 20) and 2.340 (Re 40,
+  // D = 40) with Cd 2.042 / 1.534: the diffuse ring acts as a body ~0.5 node larger in radius,
+  // and the wake grows by ~6 (Re 20) and ~12 (Re 40) nodes per node of radius. First-order
+  // limits from D = 20 and 40: 0.906 and 2.353, both just outside the bands' edges.
+  const std::string kWakeNote = "resolution-limited: the diffuse interface makes the ring ~0.5 node larger in "
+                                "radius, which lengthens the wake by ~3 nodes (Re 20) and ~5.5 nodes (Re 40) at any D";
   const char* src = "physics.md Sec. 6.4 bands [C: cylinder-validation docstring; Dennis & Chang 1970, Fornberg 1980, "
                     "Coutanceau & Bouard 1977]";
   for (double Re : {20.0, 40.0}) {
