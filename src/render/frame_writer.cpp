@@ -33,7 +33,7 @@ void putChunk(std::string& out, const char* type, const std::string& data) {
   out.append(type, 4);
   out += data;
   const std::uint32_t crc = libdeflate_crc32(0, out.data() + start, out.size() - start);
-  putU32(out, static_cast<std::uint32_t>(crc));
+  putU32(out, crc);
 }
 
 }  // namespace

@@ -113,8 +113,8 @@ struct ViewState {
   vtkNew<vtkRenderer> renderer;
   std::vector<float> values;               // the displayed field in display units, one per texel
   std::vector<int> columns;                // the node column each texel column shows
-  vtkNew<vtkUnsignedCharArray> rgb;        // the field's colours, one RGB triple per node
-  vtkNew<vtkImageData> image;              // nx x ny, scalars = rgb: the texture's input
+  vtkNew<vtkUnsignedCharArray> rgb;        // the field's colours, one RGB triple per texel
+  vtkNew<vtkImageData> image;              // texels across x up, scalars = rgb: the texture's input
   vtkNew<vtkLookupTable> lut;              // the scalar bar's, and the table the field is coloured by
   // The field is one textured quad. vtkImageActor drew the same picture through its
   // image-slice path at a higher cost per covered pixel: two 512^2 views at 1280x720
@@ -471,8 +471,7 @@ struct ScenePipeline::Impl {
     const int tw = texelsAcross(s.nx, v.world_per_pixel), th = texelsAcross(s.ny, v.world_per_pixel);
     const size_t m = static_cast<size_t>(tw) * static_cast<size_t>(th);
     v.columns.resize(tw);
-    for (int i = 0; i < tw; ++i)
-      v.columns[i] = tw == s.nx ? i : std::min(s.nx - 1, static_cast<int>((i + 0.5) * s.nx / tw));
+    for (int i = 0; i < tw; ++i) v.columns[i] = nodeOfTexel(i, tw, s.nx);
     v.image->SetDimensions(tw, th, 1);
     v.image->SetSpacing(1, 1, 1);
     v.image->SetOrigin(0, 0, 0);
@@ -482,8 +481,7 @@ struct ScenePipeline::Impl {
       float* out = v.values.data();
       double lo = INFINITY, hi = -INFINITY;
       for (int j = 0; j < th; ++j) {
-        const size_t row = static_cast<size_t>(th == s.ny ? j : std::min(s.ny - 1, static_cast<int>((j + 0.5) * s.ny / th))) *
-                           static_cast<size_t>(s.nx);
+        const size_t row = static_cast<size_t>(nodeOfTexel(j, th, s.ny)) * static_cast<size_t>(s.nx);
         for (int i = 0; i < tw; ++i, ++out) {
           const double x = value_at(row + static_cast<size_t>(v.columns[i]));
           *out = static_cast<float>(x);
@@ -523,6 +521,12 @@ struct ScenePipeline::Impl {
   static int texelsAcross(int nodes, double nodes_per_pixel) {
     if (!(nodes_per_pixel > 1.0)) return nodes;
     return std::clamp(static_cast<int>(std::ceil(nodes / nodes_per_pixel)), 1, nodes);
+  }
+
+  // The node nearest the centre of texel i of `texels` spanning `nodes` nodes (the quad runs
+  // from -0.5 to nodes - 0.5, so texel centres sit at (i + 0.5) nodes / texels - 0.5).
+  static int nodeOfTexel(int i, int texels, int nodes) {
+    return texels == nodes ? i : std::min(nodes - 1, static_cast<int>((i + 0.5) * nodes / texels));
   }
 
   // The lookup vtkLookupTable would do (linear, clamped to the table's range, NaN in its NaN
