@@ -297,6 +297,10 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
   // one giving U = 0.1 on the coarsest grid; steps grow as D^2 / (tau_f - 1/2). The Nu order
   // stays below 1 in this range and is not a Mach effect: at tau_f = 0.575 (U halved) the
   // explicit Nu is 2.6680/2.6440/2.6232, order 0.21 (5 iterations at 0.65: order 0.26).
+  // Finer, in steps of ~sqrt 2 (explicit, this set-up): Nu at D = 10/14/20/28/40/56 is
+  // 2.68246/2.66571/2.64892/2.63626/2.62520/2.61727 (Cd 2.8861/2.7796/2.7121/2.6735/2.6462/
+  // 2.6297). Local Nu orders 0.0, 0.81, 0.39, 0.96 from 10-14-20 to 28-40-56; 14/28/56 gives
+  // 0.63 against 0.50 for 10/20/40: erratic and rising, so D = 10-40 is not yet asymptotic.
   const int D0 = ctx.quick ? 8 : 10;
   const int Ds[3] = {D0, 2 * D0, 4 * D0};  // ratio 2 for the Richardson order below
   const double Re = 20.0, tau_f = 0.5 + 3.0 * 0.1 * D0 / Re;
