@@ -28,7 +28,7 @@ bool CheckResult::passed() const {
     case Kind::RelativeError: return relError() <= tolerance;
     case Kind::Below: return value <= tolerance;
     case Kind::Within: return value >= reference - tolerance && value <= reference + tolerance;
-    case Kind::Report: return true;
+    case Kind::Report: return std::isfinite(value);
   }
   return false;
 }
