@@ -55,6 +55,21 @@ double wrapDegrees(double a) {
   return a;
 }
 
+// The unconfined cylinder's domain, shared by ibm-cylinder and ibm-heated-cylinder:
+// 40 D x 30 D (blockage 3.3%), centre 20 D from the inlet, open sides (p = p_inf).
+// The low-Re far field decays slowly (Oseen, ~1/r). Against a 160 D x 120 D domain, centre
+// 40 D from the inlet (D = 5; Cd 2.397 open sides / 2.402 walls at Re 20, 1.809 at Re 40):
+// old set-up (centre 10 D, sides moving with the stream) +7.8% / +7.4%; centre 20 D with
+// moving sides +4.7% (Re 20); centre 20 D with open sides +0.2% / +0.2%, at the old node
+// count. The inlet's excess and the open sides' deficit largely cancel here; the outlet at
+// 20 or 30 D behind the centre makes no difference.
+void useUnconfinedDomain(CylinderFlowParams& p) {
+  p.length = 40.0;
+  p.height = 30.0;
+  p.upstream = 20.0;
+  p.open_sides = true;
+}
+
 }  // namespace
 
 std::vector<CheckResult> ibmKernelChecks(const ValidationContext&) {
@@ -160,17 +175,7 @@ std::vector<CheckResult> ibmCylinderDragChecks(const ValidationContext& ctx) {
     CylinderFlowParams p;
     p.reynolds = Re;
     p.diameter = ctx.quick ? 10 : 40;  // D = 20 gave Cd +8.9% (Re 20), +8.4% (Re 40) in the old domain
-    // Domain 40 D x 30 D (blockage 3.3%), centre 20 D from the inlet, open sides (p = p_inf).
-    // The low-Re far field decays slowly (Oseen, ~1/r). Against a 160 D x 120 D domain, centre
-    // 40 D from the inlet (D = 5; Cd 2.397 open sides / 2.402 walls at Re 20, 1.809 at Re 40):
-    // old set-up (centre 10 D, sides moving with the stream) +7.8% / +7.4%; centre 20 D with
-    // moving sides +4.7% (Re 20); centre 20 D with open sides +0.2% / +0.2%, at the old node
-    // count. The inlet's excess and the open sides' deficit largely cancel here; the outlet at
-    // 20 or 30 D behind the centre makes no difference.
-    p.length = 40.0;
-    p.height = 30.0;
-    p.upstream = 20.0;
-    p.open_sides = true;
+    useUnconfinedDomain(p);
     p.steady_tolerance = 1e-5;
     const CylinderFlowResult r = runCylinderFlow(p);
     const std::string res = fmt("D = %g, %g x %g nodes, centre 20 D from the inlet, open sides, U = 0.1, cosine4, "
@@ -211,13 +216,10 @@ std::vector<CheckResult> ibmHeatedCylinderChecks(const ValidationContext& ctx) {
     p.reynolds = Res[i];
     p.prandtl = 0.7;
     p.diameter = ctx.quick ? 10 : 20;
-    // The domain of ibm-cylinder (see there). At D = 10, Re 40 the old one (40 D x 20 D, centre
-    // 10 D from the inlet, sides moving with the stream at T = 0) gave Dirichlet Nu 3.372 and
-    // Cd 1.771; this one 3.310 (-1.8%) and 1.643. Sides: open, zero temperature gradient.
-    p.length = 40.0;
-    p.height = 30.0;
-    p.upstream = 20.0;
-    p.open_sides = true;
+    // The domain of ibm-cylinder. At D = 10, Re 40 the old one (40 D x 20 D, centre 10 D from
+    // the inlet, sides moving with the stream at T = 0) gave Dirichlet Nu 3.372 and Cd 1.771;
+    // this one 3.310 (-1.8%) and 1.643. Sides: open, zero temperature gradient.
+    useUnconfinedDomain(p);
     p.steady_tolerance = 1e-5;
     p.thermal = ThermalCondition::Dirichlet;
     const CylinderFlowResult d = runCylinderFlow(p);
