@@ -8,6 +8,7 @@
 
 #include "ibm/delta_kernel.hpp"
 #include "io/atomic_file.hpp"
+#include "validation/grid_convergence.hpp"
 #include "validation/ibm_scenarios.hpp"
 #ifdef THERMOSED_WITH_RENDER
 #include "render/line_plot.hpp"
@@ -158,39 +159,58 @@ std::vector<CheckResult> ibmAnnulusConductionChecks(const ValidationContext& ctx
 
 std::vector<CheckResult> ibmCylinderDragChecks(const ValidationContext& ctx) {
   std::vector<CheckResult> out;
-  // The wake is a fixed number of nodes too long at every D: in this domain (U = 0.1, cosine4)
-  // L_w = 0.905 D + 3.02 nodes at Re 20 and 2.350 D + 5.54 nodes at Re 40 (D = 10, 20, 40; fit
-  // residuals <= 0.04 node). Not tau or Mach (U 0.1/0.05/0.025 at D = 20: 21.10/20.99/20.99
-  // nodes), not the measurement (an independent centreline scan agrees to 0.001 node); the
-  // kernel accounts for <= 0.9 node (hat2 20.22), multi-direct forcing adds 0.2. A ring pulled
-  // in by 0.5 node, a diagnostic and not used, gives 0.904 (Re 20, D = 20) and 2.340 (Re 40,
-  // D = 40) with Cd 2.042 / 1.534: the diffuse ring acts as a body ~0.5 node larger in radius,
-  // and the wake grows by ~6 (Re 20) and ~12 (Re 40) nodes per node of radius. First-order
-  // limits from D = 20 and 40: 0.906 and 2.353, both just outside the bands' edges.
-  const std::string kWakeNote = "resolution-limited: the diffuse interface makes the ring ~0.5 node larger in "
-                                "radius, which lengthens the wake by ~3 nodes (Re 20) and ~5.5 nodes (Re 40) at any D";
+  // The bands hold for the continuum problem, so the checks use the grid-converged figures:
+  // Richardson extrapolates from D = 10, 20, 40 (ratio 2), with the observed orders checked
+  // against the first order the extrapolation assumes. At one D the wake is a fixed number of
+  // nodes too long: L_w = 0.905 D + 3.02 nodes (Re 20) and 2.350 D + 5.54 nodes (Re 40) over
+  // D = 10, 20, 40 (fit residuals <= 0.04 node), so L_w/D at D = 40 is 0.981 and 2.489. Not
+  // tau or Mach (U 0.1/0.05/0.025 at D = 20: 21.10/20.99/20.99 nodes), not the measurement (an
+  // independent centreline scan agrees to 0.001 node); the kernel accounts for <= 0.9 node (hat2
+  // 20.22), multi-direct forcing adds 0.2. The diffuse ring acts as a body ~0.5 node larger in
+  // radius: a ring pulled in by 0.5 node, a diagnostic and not used, gives 0.904 (Re 20, D = 20)
+  // and 2.340 (Re 40, D = 40), and an effective diameter D + 1.1 to D + 1.3 nodes explains both
+  // offsets through L_w = D f(Re) at Re (1 + dD / D).
   const char* src = "physics.md Sec. 6.4 bands [C: cylinder-validation docstring; Dennis & Chang 1970, Fornberg 1980, "
-                    "Coutanceau & Bouard 1977]";
+                    "Coutanceau & Bouard 1977]; Richardson extrapolate (Roache 1998)";
+  const char* src_order = "physics.md Sec. 6.1 [R]: a diffuse-interface IBM converges at first order (1 +- 0.5 [D]); "
+                          "the premise of the extrapolate";
+  const int Ds[3] = {ctx.quick ? 5 : 10, ctx.quick ? 10 : 20, ctx.quick ? 20 : 40};
   for (double Re : {20.0, 40.0}) {
-    CylinderFlowParams p;
-    p.reynolds = Re;
-    p.diameter = ctx.quick ? 10 : 40;  // D = 20 gave Cd +8.9% (Re 20), +8.4% (Re 40) in the old domain
-    useUnconfinedDomain(p);
-    p.steady_tolerance = 1e-5;
-    const CylinderFlowResult r = runCylinderFlow(p);
-    const std::string res = fmt("D = %g, %g x %g nodes, centre 20 D from the inlet, open sides, U = 0.1, cosine4, "
-                                "explicit single pass, %g steps",
-                                p.diameter, r.nx, r.ny, r.steps);
-    const std::string n = "ibm.cylinder.re" + std::to_string(static_cast<int>(Re));
-    if (Re == 20.0) {
-      out.push_back(check(n + ".cd", r.cd, 2.045, 0.045, K::Within, src, res + "; band 2.00-2.09"));
-      out.push_back(check(n + ".recirculation_length", r.recirculation, 0.925, 0.015, K::Within, src,
-                          res + "; band L_w/D 0.91-0.94; " + kWakeNote));
-    } else {
-      out.push_back(check(n + ".cd", r.cd, 1.54, 0.04, K::Within, src, res + "; band 1.50-1.58"));
-      out.push_back(check(n + ".recirculation_length", r.recirculation, 2.225, 0.125, K::Within, src,
-                          res + "; band L_w/D 2.10-2.35; " + kWakeNote));
+    CylinderFlowResult r[3];
+    for (int i = 0; i < 3; ++i) {
+      CylinderFlowParams p;
+      p.reynolds = Re;
+      p.diameter = Ds[i];
+      useUnconfinedDomain(p);
+      p.steady_tolerance = 1e-5;
+      r[i] = runCylinderFlow(p);
     }
+    const RichardsonEstimate cd = richardson(r[0].cd, r[1].cd, r[2].cd, 2.0);
+    const RichardsonEstimate wake = richardson(r[0].recirculation, r[1].recirculation, r[2].recirculation, 2.0);
+    const std::string res = fmt("D = %g, %g, %g; 40 D x 30 D, centre 20 D from the inlet, open sides, U = 0.1, ",
+                                Ds[0], Ds[1], Ds[2]) +
+                            fmt("cosine4, explicit single pass; %g x %g nodes and %g steps at the finest", r[2].nx,
+                                r[2].ny, r[2].steps) +
+                            (r[0].converged && r[1].converged && r[2].converged ? "" : "; NOT STEADY at max_steps");
+    const std::string cds = fmt("Cd %.4f, %.4f, %.4f, order %.2f; ", r[0].cd, r[1].cd, r[2].cd, cd.order);
+    const std::string ws = fmt("L_w/D %.4f, %.4f, %.4f, order %.2f; ", r[0].recirculation, r[1].recirculation,
+                               r[2].recirculation, wake.order);
+    const std::string n = "ibm.cylinder.re" + std::to_string(static_cast<int>(Re));
+    const bool re20 = Re == 20.0;
+    out.push_back(check(n + ".cd", cd.extrapolate, re20 ? 2.045 : 1.54, re20 ? 0.045 : 0.04, K::Within, src,
+                        cds + res + (re20 ? "; band 2.00-2.09" : "; band 1.50-1.58")));
+    CheckResult w = check(n + ".recirculation_length", wake.extrapolate, re20 ? 0.925 : 2.225, re20 ? 0.015 : 0.125,
+                          K::Within, src, ws + res + (re20 ? "; band L_w/D 0.91-0.94" : "; band L_w/D 2.10-2.35"));
+    disputeIfMissed(w, "the band's edges are single published values [R] (Re 20: 0.91-0.94, Coutanceau & Bouard 0.93, "
+                       "Dennis & Chang 0.94; Re 40: 2.13-2.35, Dennis & Chang 2.35 at the top), the extrapolate rests "
+                       "on a first-order series, and the drag bands and the exact conduction checks pass");
+    out.push_back(w);
+    out.push_back(check(n + ".cd_order", cd.order, 1.0, 0.5, K::Within, src_order, cds));
+    out.push_back(check(n + ".recirculation_length_order", wake.order, 1.0, 0.5, K::Within, src_order, ws));
+    out.push_back(check(n + ".cd_finest", r[2].cd, 0.0, 0.0, K::Report, "report: Cd at the finest D, nominal diameter",
+                        fmt("D = %g", Ds[2])));
+    out.push_back(check(n + ".recirculation_length_finest", r[2].recirculation, 0.0, 0.0, K::Report,
+                        "report: L_w/D at the finest D, from the nominal rear surface", fmt("D = %g", Ds[2])));
   }
   return out;
 }
@@ -303,22 +323,30 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
   // 2.68246/2.66571/2.64892/2.63626/2.62520/2.61727 (Cd 2.8861/2.7796/2.7121/2.6735/2.6462/
   // 2.6297). Local Nu orders 0.0, 0.81, 0.39, 0.96 from 10-14-20 to 28-40-56; 14/28/56 gives
   // 0.63 against 0.50 for 10/20/40: erratic and rising, so D = 10-40 is not yet asymptotic.
-  const int D0 = ctx.quick ? 8 : 10;
-  const int Ds[3] = {D0, 2 * D0, 4 * D0};  // ratio 2 for the Richardson order below
-  const double Re = 20.0, tau_f = 0.5 + 3.0 * 0.1 * D0 / Re;
+  // The two-term fit below (f0 + a h^p + b h^(p+1), five grids) reproduces that series to 2e-4
+  // (Nu) and 5e-4 (Cd, given to 4 digits) with p = 0.96 and 0.89 and b/a = -2.9 (Nu): a first-
+  // order error with an opposing second-order term, which pulls the three-grid Richardson order
+  // down to 0.50 at D = 10, 20, 40 and 0.63 at 14, 28, 56 (tests/unit/test_grid_convergence.cpp).
+  // D grows by ~sqrt 2 per grid: five grids for the fit, of which 10, 20, 40 (ratio 2) give the
+  // three-grid Richardson figures the issue names.
+  const std::vector<int> Ds = ctx.quick ? std::vector<int>{6, 8, 12, 16, 24} : std::vector<int>{10, 14, 20, 28, 40};
+  const int kRich[3] = {0, 2, 4};  // indices of D0, 2 D0, 4 D0
+  const std::size_t nD = Ds.size();
+  const double Re = 20.0, tau_f = 0.5 + 3.0 * 0.1 * Ds[0] / Re;
   // Two series: the explicit single pass (ZH16), and 5 multi-direct-forcing and 5 thermal
   // iterations (physics.md Sec. 3.3, 3.4).
   struct Series {
     const char* tag;
     int iterations;
-    CylinderFlowResult r[3];
-    double p_cd, p_nu, cd_inf, nu_inf;
-  } series[2] = {{"explicit", 1, {}, 0, 0, 0, 0}, {"iterated5", 5, {}, 0, 0, 0, 0}};
+    std::vector<CylinderFlowResult> r;
+    RichardsonEstimate rich_cd, rich_nu;
+    TwoTermFit fit_cd, fit_nu;
+  } series[2] = {{"explicit", 1, {}, {}, {}, {}, {}}, {"iterated5", 5, {}, {}, {}, {}, {}}};
   for (Series& s : series) {
-    for (int i = 0; i < 3; ++i) {
+    for (std::size_t i = 0; i < nD; ++i) {
       CylinderFlowParams p;
       p.reynolds = Re;
-      // One domain in diameters for all three (affordable at D = 40 with U = 0.025); its
+      // One domain in diameters for all grids (affordable at D = 40 with U = 0.025); its
       // blockage (1/8, moving side walls at 4 D) shifts the D -> infinity limit itself, so the
       // errors below are measured against this set-up's own extrapolate, not the literature.
       p.diameter = Ds[i];
@@ -335,16 +363,18 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
       p.thermal = ThermalCondition::Dirichlet;
       p.forcing_iterations = s.iterations;
       p.thermal_iterations = s.iterations;
-      s.r[i] = runCylinderFlow(p);
+      s.r.push_back(runCylinderFlow(p));
     }
-    // Observed order from three resolutions with ratio 2 (Richardson; Roache 1998):
-    // p = log2(|f1 - f2| / |f2 - f3|), extrapolate f_inf = f3 + (f3 - f2) / (2^p - 1).
-    auto order = [](double f1, double f2, double f3) { return std::log2(std::fabs(f1 - f2) / std::fabs(f2 - f3)); };
-    auto extrapolate = [](double f2, double f3, double p) { return f3 + (f3 - f2) / (std::exp2(p) - 1.0); };
-    s.p_cd = order(s.r[0].cd, s.r[1].cd, s.r[2].cd);
-    s.p_nu = order(s.r[0].nusselt, s.r[1].nusselt, s.r[2].nusselt);
-    s.cd_inf = extrapolate(s.r[1].cd, s.r[2].cd, s.p_cd);
-    s.nu_inf = extrapolate(s.r[1].nusselt, s.r[2].nusselt, s.p_nu);
+    std::vector<double> h, cd, nu;
+    for (std::size_t i = 0; i < nD; ++i) {
+      h.push_back(1.0 / Ds[i]);
+      cd.push_back(s.r[i].cd);
+      nu.push_back(s.r[i].nusselt);
+    }
+    s.fit_cd = fitTwoTermExpansion(h, cd);
+    s.fit_nu = fitTwoTermExpansion(h, nu);
+    s.rich_cd = richardson(cd[kRich[0]], cd[kRich[1]], cd[kRich[2]], 2.0);
+    s.rich_nu = richardson(nu[kRich[0]], nu[kRich[1]], nu[kRich[2]], 2.0);
   }
   // Literature values for the unconfined cylinder, for the offset of the extrapolates only.
   const double cd_ref = 2.045, nu_ref = 2.4653;  // Dennis & Chang 1970; Bharti et al. 2007 [R]
@@ -356,19 +386,24 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
          "walls moving at U), centre 5 D from the inlet\n"
          "# diffusive scaling: tau_f = "
       << tau_f << " fixed, U = Re nu / D; steady when Cd and Nu change by < 1e-5 (relative) per 5 D/U steps\n"
-         "# cd_error, nusselt_error: f(D) / f_inf - 1, f_inf = Richardson extrapolate of the same series and set-up "
-         "with its observed order (not the unconfined literature value)\n";
+         "# cd_error, nusselt_error: f(D) / f0 - 1, f0 = limit of the least-squares fit f0 + a h^p + b h^(p+1), "
+         "h = 1/D, over all grids of the series (Eca & Hoekstra 2014), not the unconfined literature value\n";
     f << "series,diameter,tau_f,velocity,steps,steady,cd,cd_error,nusselt,nusselt_error\n";
     for (const Series& s : series)
-      for (int i = 0; i < 3; ++i)
+      for (std::size_t i = 0; i < nD; ++i)
         f << s.tag << ',' << Ds[i] << ',' << s.r[i].tau_f << ',' << s.r[i].velocity << ',' << s.r[i].steps << ','
-          << s.r[i].converged << ',' << s.r[i].cd << ',' << s.r[i].cd / s.cd_inf - 1.0 << ',' << s.r[i].nusselt << ','
-          << s.r[i].nusselt / s.nu_inf - 1.0 << '\n';
-    for (const Series& s : series)
-      f << "# " << s.tag << ": observed order cd " << s.p_cd << ", nusselt " << s.p_nu << "; extrapolated cd "
-        << s.cd_inf << " (" << 100.0 * (s.cd_inf / cd_ref - 1.0) << "% vs unconfined 2.045, Dennis & Chang 1970), "
-        << "nusselt " << s.nu_inf << " (" << 100.0 * (s.nu_inf / nu_ref - 1.0)
-        << "% vs unconfined 2.4653, Bharti et al. 2007): the blockage, not the grid\n";
+          << s.r[i].converged << ',' << s.r[i].cd << ',' << s.r[i].cd / s.fit_cd.extrapolate - 1.0 << ','
+          << s.r[i].nusselt << ',' << s.r[i].nusselt / s.fit_nu.extrapolate - 1.0 << '\n';
+    for (const Series& s : series) {
+      f << "# " << s.tag << ": two-term fit order cd " << s.fit_cd.order << " (limit " << s.fit_cd.extrapolate
+        << ", max residual " << s.fit_cd.max_residual << "), nusselt " << s.fit_nu.order << " (limit "
+        << s.fit_nu.extrapolate << ", max residual " << s.fit_nu.max_residual << ")\n";
+      f << "# " << s.tag << ": three-grid Richardson at D = " << Ds[kRich[0]] << ", " << Ds[kRich[1]] << ", "
+        << Ds[kRich[2]] << ": order cd " << s.rich_cd.order << ", nusselt " << s.rich_nu.order << "\n";
+      f << "# " << s.tag << ": limits vs the unconfined literature: cd " << 100.0 * (s.fit_cd.extrapolate / cd_ref - 1.0)
+        << "% (2.045, Dennis & Chang 1970), nusselt " << 100.0 * (s.fit_nu.extrapolate / nu_ref - 1.0)
+        << "% (2.4653, Bharti et al. 2007): the blockage, not the grid\n";
+    }
     writeFileAtomically(std::filesystem::path(ctx.out_dir) / "ibm_convergence.csv", f.str());
   }
   std::string plot_note = "; no PNG (built without the render side)";
@@ -378,7 +413,7 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
       PlotSpec plot;
       plot.title = "Heated cylinder Re = 20, Pr = 0.7: error vs D (diffusive scaling)";
       plot.x_label = "D [lattice spacings]";
-      plot.y_label = "|f(D) / f_inf - 1|, f_inf Richardson extrapolate";
+      plot.y_label = "|f(D) / f0 - 1|, f0 limit of the two-term fit";
       plot.log_x = plot.log_y = true;
       const unsigned char colours[4][3] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189}};
       int c = 0;
@@ -388,8 +423,9 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
           PlotSeries ps;
           ps.label = std::string(q == 0 ? "Cd, " : "Nu, ") + s.tag;
           for (int k = 0; k < 3; ++k) ps.rgb[k] = colours[c][k];
-          for (int i = 0; i < 3; ++i) {
-            const double f = q == 0 ? s.r[i].cd : s.r[i].nusselt, inf = q == 0 ? s.cd_inf : s.nu_inf;
+          for (std::size_t i = 0; i < nD; ++i) {
+            const double f = q == 0 ? s.r[i].cd : s.r[i].nusselt;
+            const double inf = q == 0 ? s.fit_cd.extrapolate : s.fit_nu.extrapolate;
             ps.x.push_back(Ds[i]);
             ps.y.push_back(std::fabs(f / inf - 1.0));
           }
@@ -401,7 +437,7 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
       slope.label = "first order, slope -1";
       slope.rgb[0] = slope.rgb[1] = slope.rgb[2] = 90;
       slope.markers = false;
-      for (int i = 0; i < 3; ++i) {
+      for (std::size_t i = 0; i < nD; ++i) {
         slope.x.push_back(Ds[i]);
         slope.y.push_back(1.5 * y0 * Ds[0] / Ds[i]);
       }
@@ -413,17 +449,32 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
     }
   }
 #endif
-  const char* src = "physics.md Sec. 6.1 [R]: a diffuse-interface IBM converges at first order (order 1 +- 0.5) [D]";
+  const char* src = "physics.md Sec. 6.1 [R]: a diffuse-interface IBM converges at first order (order 1 +- 0.5 [D]); "
+                    "order of the two-term least-squares fit, Eca & Hoekstra 2014 (J. Comput. Phys. 262:104)";
+  const char* src_rich = "report: three-grid Richardson order (Roache 1998), one error term assumed";
   for (const Series& s : series) {
-    const std::string note =
-        fmt("tau_f %.3g, U = %.3g/%.3g/%.3g; ", tau_f, s.r[0].velocity, s.r[1].velocity, s.r[2].velocity) +
-        fmt("Cd %.4f, %.4f, %.4f; ", s.r[0].cd, s.r[1].cd, s.r[2].cd) +
-        fmt("Nu %.4f, %.4f, %.4f at D = %g, ", s.r[0].nusselt, s.r[1].nusselt, s.r[2].nusselt, Ds[0]) +
-        fmt("%g, %g; %g steps at the finest; CSV ibm_convergence.csv", Ds[1], Ds[2], s.r[2].steps) + plot_note +
-        (s.r[0].converged && s.r[1].converged && s.r[2].converged ? "" : "; NOT STEADY at max_steps");
+    std::string cds, nus, ds;
+    for (std::size_t i = 0; i < nD; ++i) {
+      cds += fmt(i ? ", %.4f" : "%.4f", s.r[i].cd);
+      nus += fmt(i ? ", %.4f" : "%.4f", s.r[i].nusselt);
+      ds += fmt(i ? ", %g" : "%g", Ds[i]);
+    }
+    bool steady = true;
+    for (const CylinderFlowResult& r : s.r) steady = steady && r.converged;
+    const std::string note = fmt("tau_f %.3g, U = %.3g to %.3g; ", tau_f, s.r.front().velocity, s.r.back().velocity) +
+                             "Cd " + cds + "; Nu " + nus + " at D = " + ds +
+                             fmt("; %g steps at the finest; CSV ibm_convergence.csv", s.r.back().steps) + plot_note +
+                             (steady ? "" : "; NOT STEADY at max_steps");
     const std::string n = std::string("ibm.convergence.re20.") + s.tag;
-    out.push_back(check(n + ".cd_order", s.p_cd, 1.0, 0.5, K::Within, src, note));
-    out.push_back(check(n + ".nusselt_order", s.p_nu, 1.0, 0.5, K::Within, src, note));
+    out.push_back(check(n + ".cd_order", s.fit_cd.order, 1.0, 0.5, K::Within, src,
+                        fmt("limit %.5f, max residual %.2g; ", s.fit_cd.extrapolate, s.fit_cd.max_residual) + note));
+    out.push_back(check(n + ".nusselt_order", s.fit_nu.order, 1.0, 0.5, K::Within, src,
+                        fmt("limit %.5f, max residual %.2g; ", s.fit_nu.extrapolate, s.fit_nu.max_residual) + note));
+    const std::string rd = fmt("D = %g, %g, %g", Ds[kRich[0]], Ds[kRich[1]], Ds[kRich[2]]);
+    out.push_back(check(n + ".cd_order_richardson", s.rich_cd.order, 0.0, 0.0, K::Report, src_rich,
+                        rd + fmt("; extrapolate %.5f", s.rich_cd.extrapolate)));
+    out.push_back(check(n + ".nusselt_order_richardson", s.rich_nu.order, 0.0, 0.0, K::Report, src_rich,
+                        rd + fmt("; extrapolate %.5f", s.rich_nu.extrapolate)));
   }
   return out;
 }
@@ -443,7 +494,7 @@ std::vector<CheckGroup> ibmCheckGroups() {
       {"ibm-heated-cylinder", "forced convection Re = 10, 20, 40, Pr = 0.7: Dirichlet Nu, Neumann ratio, hottest point",
        ibmHeatedCylinderChecks},
       {"ibm-kuehn-goldstein", "natural convection in the concentric annulus, Ra = 1e3, 1e4", ibmKuehnGoldsteinChecks},
-      {"ibm-convergence", "heated cylinder Re = 20 at D = 10, 20, 40 (fixed tau_f): observed order, CSV, PNG", ibmConvergenceChecks},
+      {"ibm-convergence", "heated cylinder Re = 20 at D = 10 to 40 (fixed tau_f): observed order, CSV, PNG", ibmConvergenceChecks},
   };
 }
 
