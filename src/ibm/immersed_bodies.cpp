@@ -332,6 +332,20 @@ void ImmersedBodies::afterStep(Lattice& lattice) {
   if (moved) buildGeometry();
 }
 
+void ImmersedBodies::completeMoments(MacroFields& m) const {
+  if (bodies_.empty() || steps_ == 0 || m.ux.empty()) return;
+  // Band slots hold padded indices (y + 1) (nx + 2) + (x + 1); the fields here are interior.
+  const std::vector<std::size_t>& nodes = op_.nodes();
+  const std::size_t row = static_cast<std::size_t>(m.nx) + 2;
+  const bool heat = spread_heat_ && !m.temperature.empty();
+  for (std::size_t s = 0; s < nodes.size(); ++s) {
+    const std::size_t i = m.index(static_cast<int>(nodes[s] % row) - 1, static_cast<int>(nodes[s] / row) - 1);
+    m.ux[i] += 0.5 * fx_b_[s] / m.density[i];
+    m.uy[i] += 0.5 * fy_b_[s] / m.density[i];
+    if (heat) m.temperature[i] += 0.5 * G_b_[s];
+  }
+}
+
 void ImmersedBodies::updateDiagnostics(const Lattice& lattice) {
   std::vector<NodeMoments> inner;
   for (Body& b : bodies_) {

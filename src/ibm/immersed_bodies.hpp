@@ -75,6 +75,8 @@ class ImmersedBodies final : public SimulationModule {
   void requireFields(LatticeConfig& config) const override;
   void beforeCollision(Lattice& lattice) override;
   void afterStep(Lattice& lattice) override;
+  // The last step's spread force and heat source, at the band nodes (one step old).
+  void completeMoments(MacroFields& m) const override;
   void diagnostics(const Lattice& lattice, std::map<std::string, double>& out) const override;
   void fillSnapshot(Snapshot& snapshot) const override;
   // Writes "<out_dir>/<body name>_surface.csv" (local values against the angle) per body.

@@ -205,6 +205,7 @@ void FrameWriter::writeMovieFrame(const RgbFrame& frame) {
 }
 
 void FrameWriter::run() {
+  pthread_setname_np(pthread_self(), "encode");  // named in top -H, perf and gdb
   // A dead ffmpeg must turn into an error here, not a SIGPIPE that ends the simulation.
   sigset_t pipe_set;
   sigemptyset(&pipe_set);

@@ -1,5 +1,7 @@
 #include "render/render_service.hpp"
 
+#include <pthread.h>
+
 #include <chrono>
 #include <cstdio>
 #include <future>
@@ -71,6 +73,7 @@ void RenderService::fail(const std::string& message) {
 }
 
 void RenderService::renderLoop(std::promise<void>* ready) {
+  pthread_setname_np(pthread_self(), "render");  // named in top -H, perf and gdb
   std::unique_ptr<OffscreenContext> context;
   std::unique_ptr<ScenePipeline> scene;
   try {

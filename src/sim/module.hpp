@@ -26,6 +26,11 @@ class SimulationModule {
     (void)lattice;
     (void)out;
   }
+  // Adds to lattice moments what this module's own fields contributed in the last step: the
+  // half-force F/(2 rho) and half-source G/2 of u = (sum c f + F/2)/rho, T = sum g + G/2 (Guo,
+  // Zheng & Shi 2002, PRE 65:046308, Eq. 20; physics.md Sec. 2.9 step 3), which computeMoments
+  // misses once afterStep has cleared those fields. Snapshots call it; lattice units.
+  virtual void completeMoments(MacroFields& m) const { (void)m; }
   // Particles/bodies for the snapshot (drawn and exported by the render side).
   virtual void fillSnapshot(Snapshot& snapshot) const { (void)snapshot; }
   // Extra files at the end of a run (e.g. local Nusselt vs angle), written into `out_dir`.

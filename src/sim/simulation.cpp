@@ -67,8 +67,13 @@ std::shared_ptr<Snapshot> Simulation::snapshot(const SnapshotRequest& request) c
   m.uy.swap(snap->uy);
   m.temperature.swap(snap->temperature);
   m.vorticity.swap(snap->vorticity);
-  lattice_->computeMoments(m, request.vorticity);
+  // Vorticity after the modules' half-force is in, when there are modules.
+  lattice_->computeMoments(m, request.vorticity && modules_.empty());
   if (request.diagnostics) snap->diagnostics = diagnosticsFrom(m);
+  if (!modules_.empty()) {
+    for (const auto& mod : modules_) mod->completeMoments(m);
+    if (request.vorticity) computeVorticity(m);
+  }
   auto hand_over = [](std::vector<double>& from, std::vector<double>& to, bool wanted) {
     to.swap(from);
     if (!wanted) to.clear();

@@ -124,6 +124,70 @@ TEST(IbmCylinder, SchaeferTurekDragAtCoarseResolution) {
   EXPECT_NEAR(r.cl, 0.0107, 0.05);  // Cl in [0.0104, 0.0110]: small, sign of the asymmetric channel
 }
 
+TEST(IbmModule, CompletedMomentsCarryTheHalfForceTheLatticeMomentsMiss) {
+  // u = (sum c f + F/2)/rho and T = sum g + G/2 (Guo, Zheng & Shi 2002, Eq. 20): after a step
+  // the module has cleared its fields, so the lattice moments are the predictors u*, T*. A disc
+  // spinning in place drives a steady swirl; with the forcing iterated, the completed fields
+  // interpolated on the surface give the wall velocity omega R and T_w, the predictors do not.
+  LatticeConfig cfg;
+  cfg.nx = cfg.ny = 64;
+  cfg.tau_f = 0.8;
+  cfg.thermal = true;
+  cfg.tau_g = 0.8;
+  cfg.boundaries.setPeriodicAll();
+  BodySpec b;
+  b.position = {32.3, 31.6};
+  b.diameter = 16.0;
+  b.angular_velocity = 0.004;  // surface speed 0.032
+  b.kernel = DeltaKernel::Cosine4;
+  b.thermal = ThermalCondition::Dirichlet;
+  b.temperature = 1.0;
+  b.forcing_iterations = b.thermal_iterations = 10;
+  b.reference_velocity = 0.032;
+  ImmersedBodies ibm({b}, cfg);
+  ibm.requireFields(cfg);
+  auto lat = Lattice::create(cfg);
+  lat->initialize([](int, int) { return NodeMoments{}; });
+  for (int s = 0; s < 1500; ++s) {
+    ibm.beforeCollision(*lat);
+    lat->advance(1);
+    ibm.afterStep(*lat);
+  }
+  MacroFields raw, done;
+  lat->computeMoments(raw);
+  done = raw;
+  ibm.completeMoments(done);
+  // Largest |u - omega x r| and |T - T_w|, interpolated with the 4-point cosine kernel at the
+  // 51 markers' angles (pi D / 51 ~ 1 node apart).
+  auto surfaceSlip = [&](const MacroFields& m) {
+    double du = 0.0, dT = 0.0;
+    for (int k = 0; k < 51; ++k) {
+      const double a = 2.0 * M_PI * k / 51.0, X = b.position.x() + 8.0 * std::cos(a),
+                   Y = b.position.y() + 8.0 * std::sin(a);
+      double ux = 0.0, uy = 0.0, T = 0.0;
+      for (int y = static_cast<int>(Y) - 2; y <= static_cast<int>(Y) + 3; ++y)
+        for (int x = static_cast<int>(X) - 2; x <= static_cast<int>(X) + 3; ++x) {
+          const double w = deltaWeight(DeltaKernel::Cosine4, x - X) * deltaWeight(DeltaKernel::Cosine4, y - Y);
+          ux += w * m.ux[m.index(x, y)];
+          uy += w * m.uy[m.index(x, y)];
+          T += w * m.temperature[m.index(x, y)];
+        }
+      du = std::max(du, std::hypot(ux + 0.032 * std::sin(a), uy - 0.032 * std::cos(a)));
+      dT = std::max(dT, std::fabs(T - 1.0));
+    }
+    return std::pair{du, dT};
+  };
+  const auto [du_raw, dT_raw] = surfaceSlip(raw);
+  const auto [du, dT] = surfaceSlip(done);
+  // The module's own slips are measured on T = T* + G/2 and u = u* + F/(2 rho) at its markers
+  // (these 51 points) before the step; the fields have moved on by one step since.
+  const BodyDiagnostics& d = ibm.bodyDiagnostics(0);
+  EXPECT_NEAR(du, d.velocity_slip_max, 0.05 * d.velocity_slip_max);
+  EXPECT_NEAR(dT, d.temperature_slip_max, 0.05 * d.temperature_slip_max);
+  EXPECT_GT(du_raw, 3.0 * du);  // measured 2.6e-4 against 5.6e-5
+  EXPECT_GT(dT_raw, 3.0 * dT);  // 2.7e-3 against 8.2e-4
+}
+
 TEST(IbmModule, DiagnosticsSnapshotAndSurfaceCsv) {
   LatticeConfig cfg;
   cfg.nx = 60;
