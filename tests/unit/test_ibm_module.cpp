@@ -36,15 +36,21 @@ TEST(IbmModule, HeatBalanceOfDirichletBodyInClosedAdiabaticBox) {
 }
 
 namespace {
-// Uniform flow through a periodic box past a fixed body; returns the body's diagnostics.
-BodyDiagnostics periodicFlow(int forcing_iterations, int thermal_iterations, int steps) {
+// A periodic thermal box, tau_f = tau_g = 0.8.
+LatticeConfig periodicThermalBox(int nx, int ny) {
   LatticeConfig cfg;
-  cfg.nx = 80;
-  cfg.ny = 48;
+  cfg.nx = nx;
+  cfg.ny = ny;
   cfg.tau_f = 0.8;
   cfg.thermal = true;
   cfg.tau_g = 0.8;
   cfg.boundaries.setPeriodicAll();
+  return cfg;
+}
+
+// Uniform flow through a periodic box past a fixed body; returns the body's diagnostics.
+BodyDiagnostics periodicFlow(int forcing_iterations, int thermal_iterations, int steps) {
+  LatticeConfig cfg = periodicThermalBox(80, 48);
   BodySpec b;
   b.position = {30.2, 23.6};
   b.diameter = 14.0;
@@ -129,12 +135,7 @@ TEST(IbmModule, CompletedMomentsCarryTheHalfForceTheLatticeMomentsMiss) {
   // the module has cleared its fields, so the lattice moments are the predictors u*, T*. A disc
   // spinning in place drives a steady swirl; with the forcing iterated, the completed fields
   // interpolated on the surface give the wall velocity omega R and T_w, the predictors do not.
-  LatticeConfig cfg;
-  cfg.nx = cfg.ny = 64;
-  cfg.tau_f = 0.8;
-  cfg.thermal = true;
-  cfg.tau_g = 0.8;
-  cfg.boundaries.setPeriodicAll();
+  LatticeConfig cfg = periodicThermalBox(64, 64);
   BodySpec b;
   b.position = {32.3, 31.6};
   b.diameter = 16.0;
