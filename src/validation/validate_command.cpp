@@ -50,7 +50,7 @@ int validateCommand(const ValidateOptions& options) {
   std::filesystem::create_directories(options.out_dir);
   ValidationContext ctx{options.out_dir, false};
   Json report = Json::array();
-  int failed = 0, total = 0, reported = 0;
+  int failed = 0, total = 0, reported = 0, disputed = 0;
   for (const auto& g : groups) {
     if (!selected(g, options.names)) continue;
     const auto t0 = std::chrono::steady_clock::now();
@@ -66,6 +66,7 @@ int validateCommand(const ValidateOptions& options) {
       const bool ok = r.passed();
       const bool report_only = r.kind == CheckResult::Kind::Report;
       if (!ok) ++failed;
+      if (!ok && r.disputed) ++disputed;
       if (ok && report_only) ++reported;
       {
         Json o = Json::object();
@@ -97,8 +98,8 @@ int validateCommand(const ValidateOptions& options) {
   if (options.json) {
     std::cout << report.dump() << "\n";
   } else {
-    std::printf("\n%d passed, %d failed, %d reported without a reference\n", total - failed - reported, failed,
-                reported);
+    std::printf("\n%d passed, %d failed (%d of them against a disputed reference), %d reported without a reference\n",
+                total - failed - reported, failed, disputed, reported);
   }
   writeFileAtomically(std::filesystem::path(options.out_dir) / "validation.json", report.dump());
   return failed == 0 ? 0 : 1;
