@@ -201,9 +201,10 @@ std::vector<CheckResult> ibmCylinderDragChecks(const ValidationContext& ctx) {
                         cds + res + (re20 ? "; band 2.00-2.09" : "; band 1.50-1.58")));
     CheckResult w = check(n + ".recirculation_length", wake.extrapolate, re20 ? 0.925 : 2.225, re20 ? 0.015 : 0.125,
                           K::Within, src, ws + res + (re20 ? "; band L_w/D 0.91-0.94" : "; band L_w/D 2.10-2.35"));
-    disputeIfMissed(w, "the band's edges are single published values [R] (Re 20: 0.91-0.94, Coutanceau & Bouard 0.93, "
-                       "Dennis & Chang 0.94; Re 40: 2.13-2.35, Dennis & Chang 2.35 at the top), the extrapolate rests "
-                       "on a first-order series, and the drag bands and the exact conduction checks pass");
+    disputeIfMissed(w, "the band's edges are single published values (Re 20: Coutanceau & Bouard 0.93, Dennis & "
+                       "Chang 0.94; Re 40: 2.13 to 2.35, Dennis & Chang at the top), the drag bands and the exact "
+                       "conduction checks pass, and this domain (blockage 3.3%) alone lengthens the wake by ~3% over "
+                       "an unbounded stream (ibm-cylinder-domain), more than the miss");
     out.push_back(w);
     out.push_back(check(n + ".cd_order", cd.order, 1.0, 0.5, K::Within, src_order, cds));
     out.push_back(check(n + ".recirculation_length_order", wake.order, 1.0, 0.5, K::Within, src_order, ws));
@@ -211,6 +212,47 @@ std::vector<CheckResult> ibmCylinderDragChecks(const ValidationContext& ctx) {
                         fmt("D = %g", Ds[2])));
     out.push_back(check(n + ".recirculation_length_finest", r[2].recirculation, 0.0, 0.0, K::Report,
                         "report: L_w/D at the finest D, from the nominal rear surface", fmt("D = %g", Ds[2])));
+  }
+  return out;
+}
+
+std::vector<CheckResult> ibmCylinderDomainChecks(const ValidationContext& ctx) {
+  std::vector<CheckResult> out;
+  // How far the set-up of ibm-cylinder (40 D x 30 D, centre 20 D from the inlet, blockage 3.3%,
+  // inside the 5%) is from an unbounded stream: the same flow in domains 2x and 4x as
+  // large (centre always at the same fraction), at a coarse D since the far field does not
+  // need the body resolved. The low-Re far field decays slowly (Oseen, ~1/r): measured at
+  // D = 5, the domain moves L_w/D by -3.4% (Re 20) and -3.1% (Re 40) and Cd by -1.9% and -1.6%
+  // between 40 D x 30 D and the extrapolated unbounded domain; the upstream length and the
+  // width matter, the outlet distance hardly (Re 40: 60 D x 30 D with the centre 40 D from the
+  // inlet -1.4%, 40 D x 60 D -0.9%, 80 D x 30 D with the outlet 60 D behind -0.2%).
+  const int D = ctx.quick ? 4 : 5;
+  const double scale[3] = {1.0, 2.0, 4.0};
+  const char* src = "report: domain sensitivity of ibm-cylinder (Richardson in the domain size, ratio 2)";
+  for (double Re : {20.0, 40.0}) {
+    CylinderFlowResult r[3];
+    for (int i = 0; i < 3; ++i) {
+      CylinderFlowParams p;
+      p.reynolds = Re;
+      p.diameter = D;
+      useUnconfinedDomain(p);
+      p.length *= scale[i];
+      p.height *= scale[i];
+      p.upstream *= scale[i];
+      p.steady_tolerance = 1e-5;
+      r[i] = runCylinderFlow(p);
+    }
+    const RichardsonEstimate cd = richardson(r[0].cd, r[1].cd, r[2].cd, 2.0);
+    const RichardsonEstimate wake = richardson(r[0].recirculation, r[1].recirculation, r[2].recirculation, 2.0);
+    const std::string n = "ibm.cylinder_domain.re" + std::to_string(static_cast<int>(Re));
+    const std::string res = fmt("D = %g; 40 D x 30 D, 80 D x 60 D, 160 D x 120 D", D);
+    out.push_back(check(n + ".cd_unbounded_over_40x30", cd.extrapolate / r[0].cd, 0.0, 0.0, K::Report, src,
+                        fmt("Cd %.4f, %.4f, %.4f, order %.2f; ", r[0].cd, r[1].cd, r[2].cd, cd.order) + res));
+    out.push_back(check(n + ".recirculation_length_unbounded_over_40x30", wake.extrapolate / r[0].recirculation, 0.0,
+                        0.0, K::Report, src,
+                        fmt("L_w/D %.4f, %.4f, %.4f, order %.2f; ", r[0].recirculation, r[1].recirculation,
+                            r[2].recirculation, wake.order) +
+                            res));
   }
   return out;
 }
@@ -490,6 +532,8 @@ std::vector<CheckGroup> ibmCheckGroups() {
       {"ibm-annulus-conduction", "conduction in the R_o/R_i = 2.6 annulus: log profile, Neumann theta_i = 0.5972",
        ibmAnnulusConductionChecks},
       {"ibm-cylinder", "unconfined cylinder Re = 20, 40: drag and recirculation length bands", ibmCylinderDragChecks},
+      {"ibm-cylinder-domain", "unconfined cylinder: sensitivity to the domain size (D = 5, domains 1x, 2x, 4x)",
+       ibmCylinderDomainChecks},
       {"ibm-schaefer-turek", "confined cylinder, Schaefer & Turek 2D-1: Cd within 2% of 5.58", ibmSchaeferTurekChecks},
       {"ibm-heated-cylinder", "forced convection Re = 10, 20, 40, Pr = 0.7: Dirichlet Nu, Neumann ratio, hottest point",
        ibmHeatedCylinderChecks},

@@ -16,6 +16,7 @@ std::vector<CheckResult> ibmKernelChecks(const ValidationContext& ctx);
 std::vector<CheckResult> ibmRestAndHeatBalanceChecks(const ValidationContext& ctx);
 std::vector<CheckResult> ibmAnnulusConductionChecks(const ValidationContext& ctx);
 std::vector<CheckResult> ibmCylinderDragChecks(const ValidationContext& ctx);
+std::vector<CheckResult> ibmCylinderDomainChecks(const ValidationContext& ctx);
 std::vector<CheckResult> ibmSchaeferTurekChecks(const ValidationContext& ctx);
 std::vector<CheckResult> ibmHeatedCylinderChecks(const ValidationContext& ctx);
 std::vector<CheckResult> ibmKuehnGoldsteinChecks(const ValidationContext& ctx);

@@ -35,6 +35,7 @@ TEST(IbmValidation, Kernels) { runGroup("ibm-kernels"); }
 TEST(IbmValidation, RestAndHeatBalance) { runGroup("ibm-rest-heat-balance"); }
 TEST(IbmValidation, AnnulusConduction) { runGroup("ibm-annulus-conduction"); }
 TEST(IbmValidation, CylinderDrag) { runGroup("ibm-cylinder"); }
+TEST(IbmValidation, CylinderDomain) { runGroup("ibm-cylinder-domain"); }
 TEST(IbmValidation, SchaeferTurek) { runGroup("ibm-schaefer-turek"); }
 TEST(IbmValidation, HeatedCylinder) { runGroup("ibm-heated-cylinder"); }
 TEST(IbmValidation, KuehnGoldstein) { runGroup("ibm-kuehn-goldstein"); }
