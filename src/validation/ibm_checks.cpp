@@ -71,6 +71,31 @@ void useUnconfinedDomain(CylinderFlowParams& p) {
   p.open_sides = true;
 }
 
+// Three steady runs of the unconfined cylinder, run i at diameter D[i] in the domain above scaled
+// by scale[i], and Richardson estimates (ratio 2) of Cd and the wake length over them.
+struct UnconfinedSeries {
+  CylinderFlowResult r[3];
+  RichardsonEstimate cd, wake;
+};
+
+UnconfinedSeries runUnconfinedSeries(double Re, const int D[3], const double scale[3]) {
+  UnconfinedSeries s;
+  for (int i = 0; i < 3; ++i) {
+    CylinderFlowParams p;
+    p.reynolds = Re;
+    p.diameter = D[i];
+    useUnconfinedDomain(p);
+    p.length *= scale[i];
+    p.height *= scale[i];
+    p.upstream *= scale[i];
+    p.steady_tolerance = 1e-5;
+    s.r[i] = runCylinderFlow(p);
+  }
+  s.cd = richardson(s.r[0].cd, s.r[1].cd, s.r[2].cd, 2.0);
+  s.wake = richardson(s.r[0].recirculation, s.r[1].recirculation, s.r[2].recirculation, 2.0);
+  return s;
+}
+
 }  // namespace
 
 std::vector<CheckResult> ibmKernelChecks(const ValidationContext&) {
@@ -175,18 +200,11 @@ std::vector<CheckResult> ibmCylinderDragChecks(const ValidationContext& ctx) {
   const char* src_order = "physics.md Sec. 6.1 [R]: a diffuse-interface IBM converges at first order (1 +- 0.5 [D]); "
                           "the premise of the extrapolate";
   const int Ds[3] = {ctx.quick ? 5 : 10, ctx.quick ? 10 : 20, ctx.quick ? 20 : 40};
+  const double same_domain[3] = {1.0, 1.0, 1.0};
   for (double Re : {20.0, 40.0}) {
-    CylinderFlowResult r[3];
-    for (int i = 0; i < 3; ++i) {
-      CylinderFlowParams p;
-      p.reynolds = Re;
-      p.diameter = Ds[i];
-      useUnconfinedDomain(p);
-      p.steady_tolerance = 1e-5;
-      r[i] = runCylinderFlow(p);
-    }
-    const RichardsonEstimate cd = richardson(r[0].cd, r[1].cd, r[2].cd, 2.0);
-    const RichardsonEstimate wake = richardson(r[0].recirculation, r[1].recirculation, r[2].recirculation, 2.0);
+    const UnconfinedSeries series = runUnconfinedSeries(Re, Ds, same_domain);
+    const CylinderFlowResult* r = series.r;
+    const RichardsonEstimate &cd = series.cd, &wake = series.wake;
     const std::string res = fmt("D = %g, %g, %g; 40 D x 30 D, centre 20 D from the inlet, open sides, U = 0.1, ",
                                 Ds[0], Ds[1], Ds[2]) +
                             fmt("cosine4, explicit single pass; %g x %g nodes and %g steps at the finest", r[2].nx,
@@ -226,24 +244,13 @@ std::vector<CheckResult> ibmCylinderDomainChecks(const ValidationContext& ctx) {
   // between 40 D x 30 D and the extrapolated unbounded domain; the upstream length and the
   // width matter, the outlet distance hardly (Re 40: 60 D x 30 D with the centre 40 D from the
   // inlet -1.4%, 40 D x 60 D -0.9%, 80 D x 30 D with the outlet 60 D behind -0.2%).
-  const int D = ctx.quick ? 4 : 5;
+  const int D = ctx.quick ? 4 : 5, same_D[3] = {D, D, D};
   const double scale[3] = {1.0, 2.0, 4.0};
   const char* src = "report: domain sensitivity of ibm-cylinder (Richardson in the domain size, ratio 2)";
   for (double Re : {20.0, 40.0}) {
-    CylinderFlowResult r[3];
-    for (int i = 0; i < 3; ++i) {
-      CylinderFlowParams p;
-      p.reynolds = Re;
-      p.diameter = D;
-      useUnconfinedDomain(p);
-      p.length *= scale[i];
-      p.height *= scale[i];
-      p.upstream *= scale[i];
-      p.steady_tolerance = 1e-5;
-      r[i] = runCylinderFlow(p);
-    }
-    const RichardsonEstimate cd = richardson(r[0].cd, r[1].cd, r[2].cd, 2.0);
-    const RichardsonEstimate wake = richardson(r[0].recirculation, r[1].recirculation, r[2].recirculation, 2.0);
+    const UnconfinedSeries series = runUnconfinedSeries(Re, same_D, scale);
+    const CylinderFlowResult* r = series.r;
+    const RichardsonEstimate &cd = series.cd, &wake = series.wake;
     const std::string n = "ibm.cylinder_domain.re" + std::to_string(static_cast<int>(Re));
     const std::string res = fmt("D = %g; 40 D x 30 D, 80 D x 60 D, 160 D x 120 D", D);
     out.push_back(check(n + ".cd_unbounded_over_40x30", cd.extrapolate / r[0].cd, 0.0, 0.0, K::Report, src,
