@@ -64,6 +64,11 @@ if(THERMOSED_NATIVE)
   set_source_files_properties(src/lattice/lattice_impl.cpp src/perf/stream_triad.cpp
     PROPERTIES COMPILE_OPTIONS "-O3;-mprefer-vector-width=512")
 endif()
+# sqrt without errno, so that the loop colouring a speed view vectorises; nothing in this
+# file reads errno, and NaN and infinity behave as before.
+if(THERMOSED_WITH_RENDER)
+  set_source_files_properties(src/render/scene_pipeline.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+endif()
 
 if(THERMOSED_WITH_RENDER)
   find_package(VTK 9.1 REQUIRED COMPONENTS

@@ -57,12 +57,30 @@ int benchSlowdown(const SlowdownOptions& o) {
     const SnapshotRequest request = render.request();
     Simulation sim(spec, setup, buildModules(spec, setup));
 
+    double snapshot_s = 0;  // the simulation thread's own share of a frame: copying the fields out
+    long snapshots = 0;
+    // Steps on the full team, by block kind: in frame blocks they should cost what they cost
+    // in plain ones. A difference means picture work overlapped steps that had both cores.
+    double full_step_s[2] = {0, 0};
+    long full_steps[2] = {0, 0};
     auto block = [&](bool frames, int steps) {
       const auto t0 = clock::now();
       for (int s = 1; s <= steps; ++s) {
         cores.applyToSimulationThread();
+        const bool full_team = cores.simulationThreads() == cores.totalThreads();
+        const auto q0 = clock::now();
         sim.step();
-        if (frames && (s + o.every / 2) % o.every == 0) render.publish(sim.snapshot(request));
+        if (full_team) {
+          full_step_s[frames] += std::chrono::duration<double>(clock::now() - q0).count();
+          ++full_steps[frames];
+        }
+        if (frames && (s + o.every / 2) % o.every == 0) {
+          const auto s0 = clock::now();
+          auto snap = sim.snapshot(request);
+          snapshot_s += std::chrono::duration<double>(clock::now() - s0).count();
+          ++snapshots;
+          render.publish(std::move(snap));
+        }
       }
       if (frames) render.waitUntilIdle();
       return std::chrono::duration<double>(clock::now() - t0).count();
@@ -71,6 +89,8 @@ int benchSlowdown(const SlowdownOptions& o) {
     block(true, std::max(o.every, o.block_steps / 2));
     block(false, std::max(o.every, o.block_steps / 2));
     const RenderStats before = render.stats();
+    snapshot_s = 0, snapshots = 0;
+    full_step_s[0] = full_step_s[1] = 0, full_steps[0] = full_steps[1] = 0;
 
     double with = 0, without = 0;
     std::vector<double> group_ratios;
@@ -99,23 +119,31 @@ int benchSlowdown(const SlowdownOptions& o) {
     const double ratio = with / without;
     const long frames = after.rendered - before.rendered, dropped = after.dropped - before.dropped;
     const long steps = 2L * o.groups * o.block_steps;
+    const double snapshot_ms = snapshots ? 1e3 * snapshot_s / snapshots : 0.0;
+    auto mean_ms = [&](int k) { return full_steps[k] ? 1e3 * full_step_s[k] / full_steps[k] : 0.0; };
+    const double full_step_excess = mean_ms(0) > 0 ? mean_ms(1) / mean_ms(0) - 1.0 : 0.0;
     if (o.json) {
       std::printf(
           "{\"bench\":\"slowdown\",\"case\":\"%s\",\"nx\":%d,\"ny\":%d,\"every\":%d,\"width\":%d,\"height\":%d,"
           "\"views\":%zu,\"steps_each\":%ld,\"with_s\":%.4f,\"without_s\":%.4f,\"slowdown\":%.4f,"
           "\"median_group_slowdown\":%.4f,\"min_group\":%.4f,\"max_group\":%.4f,\"frames\":%ld,\"dropped\":%ld,"
-          "\"draw_ms\":%.2f,\"encode_ms\":%.2f,\"threads\":%d}\n",
+          "\"draw_ms\":%.2f,\"encode_ms\":%.2f,\"snapshot_ms\":%.2f,\"full_team_step_ms\":[%.4f,%.4f],"
+          "\"threads\":%d}\n",
           spec.name.c_str(), o.nx, o.ny, o.every, render.width(), render.height(), spec.render.views.size(), steps,
           with, without, ratio, median, sorted.front(), sorted.back(), frames, dropped, after.mean_ms_per_frame,
-          after.mean_encode_ms, cores.totalThreads());
+          after.mean_encode_ms, snapshot_ms, mean_ms(0), mean_ms(1), cores.totalThreads());
     } else {
       std::printf("rendering slowdown: %s %dx%d, a %dx%d frame (%zu views) every %d steps, %d OpenMP threads\n",
                   spec.name.c_str(), o.nx, o.ny, render.width(), render.height(), spec.render.views.size(), o.every,
                   cores.totalThreads());
       std::printf("  %ld steps each way in %d ABBA groups of %d-step blocks\n", steps, o.groups, o.block_steps);
-      std::printf("  with frames     %.3f s  (%ld frames, %ld dropped; %.1f ms to draw, %.1f to encode each)\n", with,
-                  frames, dropped, after.mean_ms_per_frame, after.mean_encode_ms);
+      std::printf(
+          "  with frames     %.3f s  (%ld frames, %ld dropped; %.1f ms to draw, %.1f to encode, %.1f to take the "
+          "snapshot each)\n",
+          with, frames, dropped, after.mean_ms_per_frame, after.mean_encode_ms, snapshot_ms);
       std::printf("  without         %.3f s\n", without);
+      std::printf("  full-team steps %.3f ms in frame blocks (%ld of them), %.3f ms in plain blocks: %+.1f%%\n",
+                  mean_ms(1), full_steps[1], mean_ms(0), 100.0 * full_step_excess);
       std::printf("  slowdown        %.3f   (target below 1.15; groups: median %.3f, %.3f-%.3f)\n", ratio, median,
                   sorted.front(), sorted.back());
     }

@@ -109,7 +109,7 @@ std::optional<std::filesystem::path> findOnPath(const std::string& name) {
   return std::nullopt;
 }
 
-FrameWriter::FrameWriter(Options options) : options_(std::move(options)) {
+FrameWriter::FrameWriter(Options options) : options_(std::move(options)), busy_(options_.cores) {
   if (!options_.frames_dir.empty()) std::filesystem::create_directories(options_.frames_dir);
   if (!options_.movie_path.empty()) {
     const auto ffmpeg = findOnPath("ffmpeg");
@@ -173,9 +173,13 @@ void FrameWriter::startFfmpeg(const std::filesystem::path& ffmpeg) {
 
 void FrameWriter::push(RgbFrame frame) {
   if (!enabled()) return;
+  busy_.queued();  // before the handoff: the simulation's next step already leaves a core free
   std::unique_lock lock(mutex_);
   not_full_.wait(lock, [&] { return closing_ || queue_.size() < options_.queue; });
-  if (closing_) return;
+  if (closing_) {
+    busy_.cancelled();
+    return;
+  }
   queue_.push_back(std::move(frame));
   lock.unlock();
   not_empty_.notify_one();
@@ -225,8 +229,6 @@ void FrameWriter::run() {
     std::string error;
     bool png = false, movie = false;
     try {
-      // Held through the pipe write too: when it blocks, ffmpeg is the one encoding.
-      CoreShare::Lease busy(options_.cores);
       if (!options_.frames_dir.empty()) {
         char name[64];
         std::snprintf(name, sizeof name, "frame_%06ld.png", frame.index);
@@ -250,7 +252,10 @@ void FrameWriter::run() {
     encode_ms_total_ += ms;
     stats_.mean_encode_ms = encode_ms_total_ / stats_.frames;
     if (!error.empty() && stats_.error.empty()) stats_.error = error;
+    // Held through the pipe write too: when it blocks, ffmpeg is the one encoding.
+    busy_.finished();
   }
+  busy_.reset();
 }
 
 void FrameWriter::closeMovie() {

@@ -51,7 +51,7 @@ class FrameWriter {
     int width = 1280, height = 720;
     double fps = 30.0;
     int png_level = 2;  // libdeflate
-    CoreShare* cores = nullptr;  // leased while a frame is encoded and written (may be null)
+    CoreShare* cores = nullptr;  // leased from push() until the queue is written (may be null)
     std::size_t queue = 3;  // frames waiting to be written before push() blocks
   };
   struct Stats {
@@ -100,6 +100,7 @@ class FrameWriter {
   bool closing_ = false, finished_ = false;
   Stats stats_;
   double encode_ms_total_ = 0;
+  CoreShare::QueueLease busy_;  // before worker_: the worker finishes with it
   std::thread worker_;
 };
 

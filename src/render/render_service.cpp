@@ -21,7 +21,8 @@ RenderService::RenderService(const RenderSpec& spec, std::string frames_dir, std
       cores_(cores),
       // A movie with dropped frames would play unevenly in simulation time.
       buffer_(every_frame || !movie_path.empty() ? SnapshotBuffer::Mode::EveryFrame : SnapshotBuffer::Mode::LatestOnly,
-              2) {
+              2),
+      busy_(cores) {
   if (width_ <= 0 || height_ <= 0) throw std::invalid_argument("render size must be positive");
   SceneOptions::fromRenderSpec(spec_);  // reject bad views here, on the caller's thread
   FrameWriter::Options w;
@@ -55,9 +56,14 @@ SnapshotRequest RenderService::request() const {
 
 void RenderService::publish(std::shared_ptr<const Snapshot> snapshot) {
   if (finished_ || !snapshot) return;
-  if (buffer_.publish(std::move(snapshot))) {
+  busy_.queued();  // on this thread, before the handoff: the next step already runs on a core fewer
+  bool replaced = false;
+  if (buffer_.publish(std::move(snapshot), &replaced)) {
+    if (replaced) busy_.cancelled();  // one pending snapshot for another: still one to draw
     std::lock_guard lock(stats_mutex_);
     ++stats_.published;
+  } else {
+    busy_.cancelled();
   }
 }
 
@@ -92,7 +98,6 @@ void RenderService::renderLoop(std::promise<void>* ready) {
   long index = 0;
   while (auto snapshot = buffer_.take()) {
     try {
-      CoreShare::Lease busy(cores_);
       const auto start = std::chrono::steady_clock::now();
       scene->update(*snapshot);
       context->render();
@@ -109,15 +114,18 @@ void RenderService::renderLoop(std::promise<void>* ready) {
         total_ms_ += ms;
         total_update_ms_ += scene->lastUpdateMs();
       }
-      // Blocks while the writer is behind (in live mode the buffer drops meanwhile):
-      // not working, so without the lease.
-      busy.release();
+      // The writer's lease is taken inside push(), before ours goes: no step in between
+      // sees both cores free. Blocks while the writer is behind (in live mode the buffer
+      // drops meanwhile), still holding ours: on two cores that changes nothing.
       writer_->push(std::move(frame));
+      busy_.finished();
     } catch (const std::exception& e) {
+      busy_.finished();
       fail(std::string("frame for step ") + std::to_string(snapshot->step) + " failed: " + e.what());
       break;
     }
   }
+  busy_.reset();  // snapshots dropped by close() or left behind by a failure
   // The GL objects go with their context, on this thread.
   scene.reset();
   context.reset();

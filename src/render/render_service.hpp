@@ -49,8 +49,9 @@ class RenderService {
   // empty movie_path: no movie. Throws std::invalid_argument for a bad RenderSpec and
   // std::runtime_error when a movie is asked for without ffmpeg on PATH or when no
   // OpenGL context can be made (the message says which).
-  // `cores` (may be null): the render and writer threads hold a lease on it while they
-  // work, so that the simulation steps on one thread fewer meanwhile.
+  // `cores` (may be null): the render and writer threads hold a lease on it from the
+  // moment work is handed to them until their queues are empty, so that the simulation
+  // steps on one thread fewer meanwhile.
   RenderService(const RenderSpec& spec, std::string frames_dir, std::string movie_path, int width, int height,
                 bool every_frame, CoreShare* cores = nullptr);
   ~RenderService();  // finish()
@@ -90,6 +91,7 @@ class RenderService {
   int width_, height_;
   CoreShare* cores_;
   SnapshotBuffer buffer_;
+  CoreShare::QueueLease busy_;  // the render thread's core, taken in publish()
   std::unique_ptr<FrameWriter> writer_;
   std::thread thread_;
   std::atomic<bool> finished_{false};

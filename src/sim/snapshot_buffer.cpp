@@ -8,7 +8,8 @@ SnapshotBuffer::SnapshotBuffer(Mode mode, std::size_t capacity) : mode_(mode), c
   if (capacity == 0) throw std::invalid_argument("SnapshotBuffer capacity must be at least 1");
 }
 
-bool SnapshotBuffer::publish(std::shared_ptr<const Snapshot> snapshot) {
+bool SnapshotBuffer::publish(std::shared_ptr<const Snapshot> snapshot, bool* was_replaced) {
+  if (was_replaced) *was_replaced = false;
   std::shared_ptr<const Snapshot> replaced;  // released outside the lock: freeing a big snapshot takes time
   {
     std::unique_lock lock(mutex_);
@@ -24,6 +25,7 @@ bool SnapshotBuffer::publish(std::shared_ptr<const Snapshot> snapshot) {
       replaced = std::move(pending_.front());
       pending_.clear();
       ++stats_.dropped;
+      if (was_replaced) *was_replaced = true;
     }
     pending_.push_back(std::move(snapshot));
     ++stats_.published;

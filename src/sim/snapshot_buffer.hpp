@@ -37,7 +37,8 @@ class SnapshotBuffer {
   explicit SnapshotBuffer(Mode mode = Mode::LatestOnly, std::size_t capacity = 2);
 
   // Producer side. Returns false (and drops nothing) once close() was called.
-  bool publish(std::shared_ptr<const Snapshot> snapshot);
+  // `replaced` (optional) says whether a pending snapshot was dropped for this one.
+  bool publish(std::shared_ptr<const Snapshot> snapshot, bool* replaced = nullptr);
 
   // Consumer side: the oldest pending snapshot (in LatestOnly there is at most one,
   // the newest published). Blocks until one is there; returns nullptr once the buffer

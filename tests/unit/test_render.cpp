@@ -12,6 +12,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -25,6 +26,7 @@
 #include "render/offscreen_context.hpp"
 #include "render/render_service.hpp"
 #include "render/scene_pipeline.hpp"
+#include "util/core_share.hpp"
 
 namespace fs = std::filesystem;
 using namespace thermosed;
@@ -389,6 +391,29 @@ TEST(RenderService, EveryFrameModeWritesEveryPng) {
   const Rgb left = at(80), right = at(240);
   EXPECT_TRUE(near(left, colorAt8(ColorMap::Inferno, 0.0), 6));
   EXPECT_TRUE(near(right, colorAt8(ColorMap::Inferno, 1.0), 6));
+  fs::remove_all(dir);
+}
+
+TEST(RenderService, TakesTheCoreWhenASnapshotIsPublishedAndGivesItBackWhenIdle) {
+  // The simulation's next step must already run on a thread fewer: a lease taken later, by
+  // the render thread, let that step share two cores among three threads.
+  const auto dir = freshFolder("lease");
+  RenderSpec spec;
+  spec.particle_color = "fixed";
+  CoreShare cores(2);
+  RenderService service(spec, dir.string(), "", 320, 240, false, &cores);
+  EXPECT_EQ(cores.simulationThreads(), 2);
+  publishKnownScene(service, 1);
+  EXPECT_EQ(cores.simulationThreads(), 1);  // synchronously, before the render thread ran
+  service.waitUntilIdle();
+  // The writer gives its core back just after it counts the frame written.
+  for (int k = 0; k < 2000 && cores.simulationThreads() != 2; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_EQ(cores.simulationThreads(), 2);
+  publishKnownScene(service, 5);  // live mode: some replaced, each replacement gives its count back
+  service.finish();
+  EXPECT_EQ(cores.simulationThreads(), 2);
+  EXPECT_EQ(service.stats().written, service.stats().rendered);
   fs::remove_all(dir);
 }
 

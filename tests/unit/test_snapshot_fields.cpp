@@ -190,3 +190,27 @@ TEST(CoreShare, EachLeaseTakesOneSimulationThreadDownToOne) {
   omp_set_num_threads(before);
 #endif
 }
+
+TEST(CoreShare, QueueLeaseHoldsOneCoreWhileAnythingIsOutstanding) {
+  CoreShare share(3);
+  CoreShare::QueueLease queue(&share);
+  queue.queued();  // first item: the core goes at once, on the producer's thread
+  EXPECT_EQ(share.simulationThreads(), 2);
+  queue.queued();  // a second item for the same worker does not take a second core
+  EXPECT_EQ(share.simulationThreads(), 2);
+  queue.queued();
+  queue.cancelled();  // refused or replaced before the worker saw it
+  EXPECT_EQ(queue.outstanding(), 2);
+  queue.finished();
+  EXPECT_EQ(share.simulationThreads(), 2);  // one still in the worker's hands
+  queue.finished();
+  EXPECT_EQ(share.simulationThreads(), 3);
+  queue.queued();
+  queue.queued();
+  queue.reset();  // the worker is gone with two left: the core comes back once
+  EXPECT_EQ(queue.outstanding(), 0);
+  EXPECT_EQ(share.simulationThreads(), 3);
+  CoreShare::QueueLease none(nullptr);
+  none.queued();
+  none.finished();
+}
