@@ -68,6 +68,8 @@ endif()
 # file reads errno, and NaN and infinity behave as before.
 if(THERMOSED_WITH_RENDER)
   set_source_files_properties(src/render/scene_pipeline.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+  # The field's pixels: full-width vectors for the gathers of the texel blend.
+  set_source_files_properties(src/render/field_raster.cpp PROPERTIES COMPILE_OPTIONS "-O3;-mprefer-vector-width=512")
 endif()
 
 if(THERMOSED_WITH_RENDER)

@@ -35,6 +35,8 @@
 #include <stdexcept>
 
 #include "render/colormap.hpp"
+#include "render/field_pixels_prop.hpp"
+#include "render/field_raster.hpp"
 #include "render/shader_source.hpp"
 
 namespace thermosed {
@@ -123,6 +125,7 @@ struct ViewState {
   vtkNew<vtkTexture> texture;
   vtkNew<vtkPolyDataMapper> quad_mapper;
   vtkNew<vtkActor> field;
+  vtkNew<FieldPixelsProp> pixels;  // the field as ready-made pixels (SceneOptions::cpu_field_pixels)
   vtkNew<vtkScalarBarActor> bar;
   vtkNew<vtkTextActor> title;
   vtkNew<vtkTextActor> unit;  // the colour bar's quantity and unit, left of the bar
@@ -257,7 +260,11 @@ struct ScenePipeline::Impl {
     v.field->SetMapper(v.quad_mapper);
     v.field->SetTexture(v.texture);
     v.field->GetProperty()->LightingOff();
-    v.renderer->AddActor(v.field);
+    // Either way the field is the first prop of its renderer: everything else draws over it.
+    if (options.cpu_field_pixels)
+      v.renderer->AddViewProp(v.pixels);
+    else
+      v.renderer->AddActor(v.field);
 
     v.renderer->AddActor(trail_actor);
     v.renderer->AddActor(arrow_actor);
@@ -459,6 +466,7 @@ struct ScenePipeline::Impl {
     }
     v.title->SetInput(label.c_str());
     v.field->SetVisibility(!shown.empty());
+    v.pixels->SetVisibility(!shown.empty());
     v.bar->SetVisibility(!shown.empty());
     v.unit->SetVisibility(!shown.empty());
     if (shown.empty()) return;
@@ -532,10 +540,37 @@ struct ScenePipeline::Impl {
       hi = hi + pad;
     }
     setRange(v, lo, hi);
+    const ColorTable table = colorTable(v);
+    if (options.cpu_field_pixels) {
+      FieldPlacement where;
+      where.nx = s.nx, where.ny = s.ny, where.tw = tw, where.th = th;
+      where.focal_x = v.focal_x, where.focal_y = v.focal_y, where.world_per_pixel = v.world_per_pixel;
+      where.px = v.px, where.py = v.py, where.pw = v.pw, where.ph = v.ph;
+      PixelRect rect;
+      rasterField(where, v.values.data(), options.interpolate, table, v.pixels->pixels(), rect);
+      v.pixels->place(rect);
+      return;
+    }
     v.rgb->SetNumberOfTuples(static_cast<vtkIdType>(m));
-    colorize(v, v.values.data(), m);
+    colorize(v, table, v.values.data(), m);
     v.rgb->Modified();
     v.image->Modified();
+  }
+
+  // The view's lookup table as the CPU colouring uses it.
+  static ColorTable colorTable(ViewState& v) {
+    ColorTable t;
+    double range[2];
+    v.lut->GetTableRange(range);
+    t.lo = range[0], t.hi = range[1];
+    t.entries = static_cast<int>(std::min<vtkIdType>(256, v.lut->GetNumberOfTableValues()));
+    const unsigned char* table = v.lut->GetPointer(0);  // RGBA per entry
+    for (int k = 0; k < 256; ++k)
+      for (int c = 0; c < 3; ++c) t.rgba[k][c] = table[4 * std::min(k, t.entries - 1) + c];
+    const unsigned char* nan_rgba = v.lut->GetNanColorAsUnsignedChars();
+    for (int c = 0; c < 3; ++c) t.rgba[256][c] = nan_rgba[c];
+    for (auto& e : t.rgba) e[3] = 255;
+    return t;
   }
 
   // Texels along an axis of `nodes` nodes drawn at `nodes_per_pixel`: one per node, or one
@@ -551,36 +586,13 @@ struct ScenePipeline::Impl {
     return texels == nodes ? i : std::min(nodes - 1, static_cast<int>((i + 0.5) * nodes / texels));
   }
 
-  // The lookup vtkLookupTable would do (linear, clamped to the table's range, NaN in its NaN
-  // colour), so the field and its scalar bar agree to the entry. The index is computed for
-  // a whole row first (a loop the compiler vectorises), then the colours are copied.
-  static void colorize(ViewState& v, const float* values, size_t n) {
-    double range[2];
-    v.lut->GetTableRange(range);
-    const int entries = static_cast<int>(v.lut->GetNumberOfTableValues());
-    const unsigned char* table = v.lut->GetPointer(0);  // RGBA per entry
-    const unsigned char* nan_rgba = v.lut->GetNanColorAsUnsignedChars();
-    unsigned char rgb[257][3];  // the table's colours, and the NaN colour last
-    for (int k = 0; k < 256; ++k)
-      for (int c = 0; c < 3; ++c) rgb[k][c] = table[4 * std::min(k, entries - 1) + c];
-    for (int c = 0; c < 3; ++c) rgb[256][c] = nan_rgba[c];
-    const double to_index = entries / (range[1] - range[0]), offset = range[0];
-    const float last = static_cast<float>(entries - 1);
+  // The texture's texels, one RGB triple each, from the view's table (the lookup
+  // vtkLookupTable would do, so the field and its scalar bar agree to the entry).
+  static void colorize(ViewState& v, const ColorTable& table, const float* values, size_t n) {
     unsigned char* out = v.rgb->GetPointer(0);
-    constexpr size_t kChunk = 1024;
-    int index[kChunk];
-    for (size_t start = 0; start < n; start += kChunk) {
-      const size_t count = std::min(kChunk, n - start);
-      const float* x = values + start;
-      for (size_t i = 0; i < count; ++i) {
-        const float t = static_cast<float>((static_cast<double>(x[i]) - offset) * to_index);
-        const float clamped = t < 0.0f ? 0.0f : (t > last ? last : t);
-        index[i] = x[i] == x[i] ? static_cast<int>(clamped) : 256;
-      }
-      for (size_t i = 0; i < count; ++i, out += 3) {
-        const unsigned char* c = rgb[index[i]];
-        out[0] = c[0], out[1] = c[1], out[2] = c[2];
-      }
+    for (size_t i = 0; i < n; ++i, out += 3) {
+      const auto& c = table.rgba[table.indexOf(values[i])];
+      out[0] = c[0], out[1] = c[1], out[2] = c[2];
     }
   }
 

@@ -24,6 +24,10 @@ struct SceneOptions {
   std::string particle_color = "temperature";     // "temperature" | "heat_rate" | "fixed"
   bool glyphs = false;                            // velocity arrows on a coarse grid
   bool interpolate = true;                        // smooth field textures (off: one flat square per node)
+  // Field pixels computed on the CPU and copied into the frame (field_raster.hpp): the
+  // fast path on a software renderer with the fixed 2D layout. Off: a textured quad,
+  // what a GPU draws best.
+  bool cpu_field_pixels = true;
 
   // Throws std::invalid_argument for unknown view or colour names.
   static SceneOptions fromRenderSpec(const RenderSpec& spec);

@@ -195,6 +195,60 @@ TEST(ScenePipeline, FieldFinerThanThePixelsIsColouredWhereItsNodesAre) {
   }
 }
 
+// The field drawn as CPU pixels (the default) and as a textured quad must be the same
+// picture: same covered pixels, same colours up to interpolation order (values then
+// colours on the CPU, colours on the GPU) and 8-bit rounding. A smooth field whose
+// texels are coarser than the pixels makes every pixel an interpolated one.
+TEST(ScenePipeline, CpuFieldPixelsMatchTheTexturedQuad) {
+  Snapshot s;
+  s.nx = 40;
+  s.ny = 30;
+  s.thermal = true;
+  s.temperature.resize(static_cast<size_t>(s.nx) * s.ny);
+  for (int j = 0; j < s.ny; ++j)
+    for (int i = 0; i < s.nx; ++i)
+      s.temperature[static_cast<size_t>(j) * s.nx + i] = 0.5 + 0.5 * std::sin(0.15 * i) * std::cos(0.2 * j);
+  for (bool interpolate : {true, false}) {
+    std::vector<std::uint8_t> frames[2];
+    for (int cpu = 0; cpu < 2; ++cpu) {
+      OffscreenContext ctx(320, 240);
+      SceneOptions o;
+      o.views = {"temperature"};
+      o.interpolate = interpolate;
+      o.cpu_field_pixels = cpu == 1;
+      ScenePipeline scene(ctx.window(), o);
+      scene.update(s);
+      ctx.render();
+      ctx.copyRgb(frames[cpu]);
+    }
+    ASSERT_EQ(frames[0].size(), frames[1].size());
+    long far_apart = 0, different = 0, field_pixels = 0;
+    int worst = 0;
+    for (size_t k = 0; k + 2 < frames[0].size(); k += 3) {
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(frames[0][k + c]) - int(frames[1][k + c])));
+      // Rows 30-178 from the top hold the field in a 320x240 frame; the labels are identical.
+      const size_t row = k / 3 / 320;
+      if (row >= 30 && row < 200) ++field_pixels;
+      worst = std::max(worst, d);
+      if (d > 2) ++different;
+      if (d > 40) ++far_apart;  // a pixel covered by one path and not the other
+    }
+    EXPECT_GT(field_pixels, 20000);
+    // Nearest sampling: the same texel, hence the same entry, everywhere. Linear: the GPU
+    // blends the colours of two texels up to 0.075 apart in value (19 table entries), the
+    // CPU maps the blended value; over such a step inferno bends by up to ~16 levels.
+    // (FieldRaster.BilinearValuesThenTheTable checks the CPU picture against the formula.)
+    EXPECT_EQ(far_apart, 0) << "interpolate " << interpolate;
+    EXPECT_LE(worst, interpolate ? 16 : 2) << "interpolate " << interpolate;
+    if (!interpolate) {
+      EXPECT_EQ(different, 0);
+    }
+    std::printf("[ info ] interpolate %d: %ld of %ld field-row pixels differ by more than 2 levels, worst %d\n",
+                interpolate, different, field_pixels, worst);
+  }
+}
+
 TEST(ScenePipeline, TrajectoriesAreDrawnAsLines) {
   OffscreenContext ctx(320, 240);
   SceneOptions o;

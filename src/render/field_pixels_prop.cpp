@@ -1,0 +1,60 @@
+#include "render/field_pixels_prop.hpp"
+
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLFramebufferObject.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLState.h>
+#include <vtkTextureObject.h>
+#include <vtkViewport.h>
+#include <vtk_glew.h>
+
+namespace thermosed {
+
+vtkStandardNewMacro(FieldPixelsProp);
+
+FieldPixelsProp::FieldPixelsProp() = default;
+
+FieldPixelsProp::~FieldPixelsProp() {
+  if (framebuffer_) framebuffer_->Delete();
+  if (texture_) texture_->Delete();
+}
+
+void FieldPixelsProp::ReleaseGraphicsResources(vtkWindow* window) {
+  if (framebuffer_) framebuffer_->ReleaseGraphicsResources(window);
+  if (texture_) texture_->ReleaseGraphicsResources(window);
+  attached_width_ = attached_height_ = 0;
+}
+
+int FieldPixelsProp::RenderOpaqueGeometry(vtkViewport* viewport) {
+  if (!GetVisibility() || rect_.width <= 0 || rect_.height <= 0) return 0;
+  if (pixels_.size() < static_cast<size_t>(rect_.width) * rect_.height) return 0;
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(viewport->GetVTKWindow());
+  if (!window) return 0;
+  if (!texture_) {
+    texture_ = vtkTextureObject::New();
+    framebuffer_ = vtkOpenGLFramebufferObject::New();
+  }
+  texture_->SetContext(window);
+  texture_->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture_->SetMagnificationFilter(vtkTextureObject::Nearest);
+  // Same size as last frame: Mesa keeps the storage and only copies the pixels in.
+  texture_->Create2DFromRaw(rect_.width, rect_.height, 4, VTK_UNSIGNED_CHAR, pixels_.data());
+
+  vtkOpenGLState* state = window->GetState();
+  state->PushReadFramebufferBinding();
+  framebuffer_->SetContext(window);
+  framebuffer_->Bind(GL_READ_FRAMEBUFFER);
+  if (attached_width_ != rect_.width || attached_height_ != rect_.height) {
+    framebuffer_->AddColorAttachment(0, texture_);
+    attached_width_ = rect_.width, attached_height_ = rect_.height;
+  }
+  framebuffer_->ActivateReadBuffer(0);
+  // Extents are {x0, x1, y0, y1}, the upper bounds exclusive, as glBlitFramebuffer takes them.
+  const int source[4] = {0, rect_.width, 0, rect_.height};
+  const int target[4] = {rect_.x, rect_.x + rect_.width, rect_.y, rect_.y + rect_.height};
+  vtkOpenGLFramebufferObject::Blit(source, target, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  state->PopReadFramebufferBinding();
+  return 1;
+}
+
+}  // namespace thermosed
