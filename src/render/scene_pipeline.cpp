@@ -85,6 +85,14 @@ double robustAbsMax(const std::vector<float>& v) {
   return a[k];
 }
 
+// The tick spacing for a span: 1, 2 or 5 times a power of ten, about a quarter of it.
+double niceStep(double span) {
+  if (!(span > 0) || !std::isfinite(span)) return 1.0;
+  const double raw = span / 4.0, magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / magnitude;
+  return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * magnitude;
+}
+
 // Round tick values (1, 2 or 5 times a power of ten) inside [lo, hi], and a printf
 // format that shows them without noise digits.
 void niceTicks(double lo, double hi, vtkDoubleArray* ticks, std::string& format) {
@@ -95,9 +103,7 @@ void niceTicks(double lo, double hi, vtkDoubleArray* ticks, std::string& format)
     format = "%.4g";
     return;
   }
-  const double raw = span / 4.0, magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  const double f = raw / magnitude;
-  const double step = (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * magnitude;
+  const double step = niceStep(span);
   for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * span; t += step)
     ticks->InsertNextValue(std::abs(t) < 1e-12 * step ? 0.0 : t);
   const double largest = std::max(std::abs(lo), std::abs(hi));
@@ -132,7 +138,8 @@ struct ViewState {
   vtkNew<vtkDoubleArray> ticks;
   std::string tick_format;
   ColorMap map = ColorMap::Inferno;
-  double lo = 0, hi = 1;        // smoothed range shown on the bar
+  double lo = 0, hi = 1;            // the data's smoothed range
+  double bar_lo = 0, bar_hi = 1;    // the bar's (and the colours') range: round limits around it
   bool has_range = false;
   // Viewport in pixels from the bottom-left, and the camera's world units per pixel.
   int px = 0, py = 0, pw = 0, ph = 0;
@@ -596,25 +603,31 @@ struct ScenePipeline::Impl {
     }
   }
 
-  // The bar grows at once to cover new extremes and shrinks slowly, so that a movie does
-  // not flicker while a transient passes; small changes do not touch the LUT (each change
-  // re-renders the bar's labels).
+  // The data's range grows at once to cover new extremes and shrinks slowly, so that a
+  // movie does not flicker while a transient passes. The bar then shows round limits (whole
+  // multiples of its tick step) around that range, and keeps them until the data leaves
+  // them or fills less than half of them: a readable bar whose labels are re-rendered only
+  // now and then, not on every frame (rebuilding both bars cost 2-3 ms of a 13 ms frame).
   void setRange(ViewState& v, double lo, double hi) {
     if (!v.has_range) {
-      v.lo = lo, v.hi = hi, v.has_range = true;
+      v.lo = lo, v.hi = hi;
     } else {
       v.lo = lo < v.lo ? lo : v.lo + 0.1 * (lo - v.lo);
       v.hi = hi > v.hi ? hi : v.hi + 0.1 * (hi - v.hi);
     }
-    double cur[2];
-    v.lut->GetTableRange(cur);
-    const double span = std::max(v.hi - v.lo, 1e-300);
-    if (std::abs(cur[0] - v.lo) > 0.005 * span || std::abs(cur[1] - v.hi) > 0.005 * span || cur[0] == cur[1]) {
-      v.lut->SetTableRange(v.lo, v.hi);
-      niceTicks(v.lo, v.hi, v.ticks, v.tick_format);
-      v.bar->SetLabelFormat(v.tick_format.c_str());
-      v.bar->Modified();
-    }
+    const double span = v.hi - v.lo, bar_span = v.bar_hi - v.bar_lo;
+    const bool outside = v.lo < v.bar_lo || v.hi > v.bar_hi;
+    if (v.has_range && !outside && span >= 0.5 * bar_span) return;
+    v.has_range = true;
+    double step = niceStep(span);
+    double bar_lo = std::floor(v.lo / step + 1e-9) * step, bar_hi = std::ceil(v.hi / step - 1e-9) * step;
+    if (v.shown == "vorticity") bar_hi = std::max(-bar_lo, bar_hi), bar_lo = -bar_hi;  // centred at zero
+    if (!(bar_hi > bar_lo)) bar_lo = v.lo, bar_hi = v.hi;  // a span too small for round limits
+    v.bar_lo = bar_lo, v.bar_hi = bar_hi;
+    v.lut->SetTableRange(bar_lo, bar_hi);
+    niceTicks(bar_lo, bar_hi, v.ticks, v.tick_format);
+    v.bar->SetLabelFormat(v.tick_format.c_str());
+    v.bar->Modified();
   }
 
   const ViewState* viewShowing(const std::string& field) const {
@@ -637,7 +650,7 @@ struct ScenePipeline::Impl {
     const std::string& mode = options.particle_color;
     if (mode == "temperature") {
       if (const ViewState* t = viewShowing("temperature")) {
-        lo = t->lo, hi = t->hi;
+        lo = t->bar_lo, hi = t->bar_hi;
       } else {
         lo = INFINITY, hi = -INFINITY;
         for (const auto& p : s.particles) lo = std::min(lo, p.temperature), hi = std::max(hi, p.temperature);
@@ -764,7 +777,7 @@ void ScenePipeline::update(const Snapshot& snapshot) { impl_->update(snapshot); 
 int ScenePipeline::viewCount() const { return static_cast<int>(impl_->views.size()); }
 const std::string& ScenePipeline::viewField(int k) const { return impl_->views.at(k)->shown; }
 std::array<double, 2> ScenePipeline::viewRange(int k) const {
-  return {impl_->views.at(k)->lo, impl_->views.at(k)->hi};
+  return {impl_->views.at(k)->bar_lo, impl_->views.at(k)->bar_hi};
 }
 double ScenePipeline::lastUpdateMs() const { return impl_->update_ms; }
 
