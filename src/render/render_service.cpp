@@ -151,7 +151,9 @@ void RenderService::finish() {
 void RenderService::waitUntilIdle() const {
   for (;;) {
     const RenderStats s = stats();
-    if (!s.error.empty() || (s.rendered + s.dropped >= s.published && s.written >= s.rendered)) return;
+    // Without frames or a movie the writer counts nothing: drawn is done.
+    const bool writes = writer_ && writer_->enabled();
+    if (!s.error.empty() || (s.rendered + s.dropped >= s.published && (!writes || s.written >= s.rendered))) return;
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
 }

@@ -405,6 +405,20 @@ TEST(RenderService, WaitUntilIdleReturnsOnlyWhenEveryFrameIsWritten) {
   service.finish();
 }
 
+TEST(RenderService, WaitUntilIdleWithoutFramesOrMovieReturnsOnceDrawn) {
+  // Nothing is written, so nothing is counted as written: idle means drawn or dropped.
+  // (It used to wait for writes forever; a regression hangs here until ctest's timeout.)
+  RenderSpec spec;
+  spec.particle_color = "fixed";
+  RenderService service(spec, "", "", 160, 120, false);
+  publishKnownScene(service, 3);
+  service.waitUntilIdle();
+  const RenderStats st = service.stats();
+  EXPECT_EQ(st.rendered + st.dropped, 3);
+  EXPECT_EQ(st.written, 0);
+  service.finish();
+}
+
 TEST(RenderService, EveryFrameModeWritesEveryPng) {
   const auto dir = freshFolder("frames");
   RenderSpec spec;
