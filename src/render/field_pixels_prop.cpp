@@ -35,10 +35,19 @@ int FieldPixelsProp::RenderOpaqueGeometry(vtkViewport* viewport) {
     framebuffer_ = vtkOpenGLFramebufferObject::New();
   }
   texture_->SetContext(window);
-  texture_->SetMinificationFilter(vtkTextureObject::Nearest);
-  texture_->SetMagnificationFilter(vtkTextureObject::Nearest);
-  // Same size as last frame: Mesa keeps the storage and only copies the pixels in.
-  texture_->Create2DFromRaw(rect_.width, rect_.height, 4, VTK_UNSIGNED_CHAR, pixels_.data());
+  if (static_cast<int>(texture_->GetWidth()) != rect_.width ||
+      static_cast<int>(texture_->GetHeight()) != rect_.height || !texture_->GetHandle()) {
+    texture_->SetMinificationFilter(vtkTextureObject::Nearest);
+    texture_->SetMagnificationFilter(vtkTextureObject::Nearest);
+    texture_->Create2DFromRaw(rect_.width, rect_.height, 4, VTK_UNSIGNED_CHAR, pixels_.data());
+  } else {
+    // Same size as last frame: refill the storage in place (a new glTexImage2D reallocated
+    // 1.4 MB per view and frame on llvmpipe).
+    texture_->Activate();  // a texture unit of VTK's, so its bookkeeping stays right
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, rect_.width, rect_.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
+    texture_->Deactivate();
+  }
 
   vtkOpenGLState* state = window->GetState();
   state->PushReadFramebufferBinding();

@@ -122,6 +122,11 @@ void* fakeGetCurrentDisplay() { return &fake_display; }
     (GLenum target, GLint level, GLint internal, GLsizei w, GLsizei h, GLint border, GLenum format,        \
      GLenum type, const GLvoid* pixels),                                                                   \
     (target, level, internal, w, h, border, format, type, pixels))                                         \
+  /* not called by VTK: FieldPixelsProp refills its texture in place */                                    \
+  X(void, glTexSubImage2D,                                                                                 \
+    (GLenum target, GLint level, GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type,       \
+     const GLvoid* pixels),                                                                                \
+    (target, level, x, y, w, h, format, type, pixels))                                                     \
   X(void, glTexParameterf, (GLenum target, GLenum pname, GLfloat param), (target, pname, param))           \
   X(void, glTexParameterfv, (GLenum target, GLenum pname, const GLfloat* params), (target, pname, params)) \
   X(void, glTexParameteri, (GLenum target, GLenum pname, GLint param), (target, pname, param))             \

@@ -96,7 +96,8 @@ void publishKnownScene(RenderService& service, int count) {
 
 TEST(OffscreenContext, ForwardingIsLinkedAndViewportsRender) {
   ASSERT_TRUE(gl::forwardingActive());
-  EXPECT_EQ(gl::forwardedFunctionCount(), 43);  // 40 GL 1.x functions of VTK, 3 GLX ones of GLEW
+  // 40 GL 1.x functions of VTK, glTexSubImage2D of FieldPixelsProp, 3 GLX ones of GLEW
+  EXPECT_EQ(gl::forwardedFunctionCount(), 44);
   OffscreenContext ctx(64, 48);
   vtkNew<vtkRenderer> left;
   left->SetBackground(1.0, 0.0, 0.0);
