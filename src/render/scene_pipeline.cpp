@@ -619,9 +619,16 @@ struct ScenePipeline::Impl {
     const bool outside = v.lo < v.bar_lo || v.hi > v.bar_hi;
     if (v.has_range && !outside && span >= 0.5 * bar_span) return;
     v.has_range = true;
-    double step = niceStep(span);
-    double bar_lo = std::floor(v.lo / step + 1e-9) * step, bar_hi = std::ceil(v.hi / step - 1e-9) * step;
-    if (v.shown == "vorticity") bar_hi = std::max(-bar_lo, bar_hi), bar_lo = -bar_hi;  // centred at zero
+    // Limits on the grid of the step that niceTicks will choose for them, so that both ends
+    // carry a label: widening the limits can coarsen the step, hence the few rounds.
+    double bar_lo = v.lo, bar_hi = v.hi, step = niceStep(span);
+    for (int round = 0; round < 4; ++round) {
+      bar_lo = std::floor(v.lo / step + 1e-9) * step, bar_hi = std::ceil(v.hi / step - 1e-9) * step;
+      if (v.shown == "vorticity") bar_hi = std::max(-bar_lo, bar_hi), bar_lo = -bar_hi;  // centred at zero
+      const double next = niceStep(bar_hi - bar_lo);
+      if (next == step) break;
+      step = next;
+    }
     if (!(bar_hi > bar_lo)) bar_lo = v.lo, bar_hi = v.hi;  // a span too small for round limits
     v.bar_lo = bar_lo, v.bar_hi = bar_hi;
     v.lut->SetTableRange(bar_lo, bar_hi);

@@ -250,6 +250,37 @@ TEST(ScenePipeline, CpuFieldPixelsMatchTheTexturedQuad) {
   }
 }
 
+// The colour bar's limits are round (multiples of the tick step, so both ends get a label)
+// and stay put while the data moves inside them, so that labels are not re-rendered on
+// every frame and a movie's scale does not creep.
+TEST(ScenePipeline, ColourBarKeepsRoundLimitsWhileTheDataStaysInside) {
+  OffscreenContext ctx(320, 240);
+  SceneOptions o;
+  o.views = {"temperature"};
+  ScenePipeline scene(ctx.window(), o);
+  auto ramp = [](double lo, double hi) {
+    Snapshot s;
+    s.nx = 32, s.ny = 8, s.thermal = true;
+    s.temperature.resize(32 * 8);
+    for (int j = 0; j < 8; ++j)
+      for (int i = 0; i < 32; ++i) s.temperature[j * 32 + i] = lo + (hi - lo) * i / 31.0;
+    return s;
+  };
+  scene.update(ramp(0.013, 0.987));  // tick step 0.2: limits 0 and 1
+  EXPECT_DOUBLE_EQ(scene.viewRange(0)[0], 0.0);
+  EXPECT_NEAR(scene.viewRange(0)[1], 1.0, 1e-12);
+  scene.update(ramp(0.05, 0.8));  // inside, and still more than half of the bar
+  EXPECT_DOUBLE_EQ(scene.viewRange(0)[0], 0.0);
+  EXPECT_NEAR(scene.viewRange(0)[1], 1.0, 1e-12);
+  scene.update(ramp(0.0, 2.3));  // out: new round limits around it, at once
+  const auto r = scene.viewRange(0);
+  EXPECT_DOUBLE_EQ(r[0], 0.0);
+  EXPECT_GE(r[1], 2.3);
+  EXPECT_LE(r[1], 3.0);
+  const double step = 0.5;  // niceStep of the span 2.3 and of the limits' span
+  EXPECT_NEAR(std::remainder(r[1], step), 0.0, 1e-12) << r[1];
+}
+
 TEST(ScenePipeline, TrajectoriesAreDrawnAsLines) {
   OffscreenContext ctx(320, 240);
   SceneOptions o;
