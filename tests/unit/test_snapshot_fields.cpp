@@ -214,3 +214,39 @@ TEST(CoreShare, QueueLeaseHoldsOneCoreWhileAnythingIsOutstanding) {
   none.queued();
   none.finished();
 }
+
+// The protocol RenderService follows, without VTK (so that it runs under ThreadSanitizer):
+// queued() before publish(), cancelled() for a replaced snapshot, finished() after each
+// one taken. However the threads interleave, the core is held while anything is pending
+// and comes back exactly once at the end.
+TEST(CoreShare, QueueLeaseAroundALiveSnapshotBufferBalancesUnderContention) {
+  CoreShare share(2);
+  CoreShare::QueueLease lease(&share);
+  SnapshotBuffer buffer(SnapshotBuffer::Mode::LatestOnly, 2);
+  std::atomic<long> taken{0};
+  std::atomic<bool> held_while_working{true};
+  std::thread consumer([&] {
+    while (auto s = buffer.take()) {
+      if (share.simulationThreads() != 1) held_while_working = false;  // work in hand: core held
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+      ++taken;
+      lease.finished();
+    }
+    lease.reset();
+  });
+  auto snapshot = std::make_shared<const Snapshot>();
+  long replaced_count = 0;
+  for (int k = 0; k < 3000; ++k) {
+    lease.queued();
+    bool replaced = false;
+    ASSERT_TRUE(buffer.publish(snapshot, &replaced));
+    if (replaced) lease.cancelled(), ++replaced_count;
+    if (k % 200 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));  // let it drain now and then
+  }
+  buffer.close();
+  consumer.join();
+  EXPECT_TRUE(held_while_working);
+  EXPECT_EQ(taken + replaced_count, 3000);
+  EXPECT_EQ(lease.outstanding(), 0);
+  EXPECT_EQ(share.simulationThreads(), 2);
+}
