@@ -19,3 +19,12 @@ if(VALIDATION_TEST_SOURCES)
   set_target_properties(thermosed_validation_tests PROPERTIES ENABLE_EXPORTS ON)
   gtest_discover_tests(thermosed_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 7200)
 endif()
+
+# ParaView itself opens a run's .pvd (pvbatch, Debian packages paraview and python3-paraview):
+# `ctest -L paraview`. Not in the default test command; skipped when pvbatch is missing.
+if(THERMOSED_WITH_RENDER OR VTK_FOUND)
+  add_test(NAME ParaView.OpensTheHeatedCylinderRun
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/open_run.sh $<TARGET_FILE:thermosed> ${CMAKE_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/paraview_run)
+  set_tests_properties(ParaView.OpensTheHeatedCylinderRun PROPERTIES LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()
