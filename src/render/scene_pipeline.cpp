@@ -494,31 +494,27 @@ struct ScenePipeline::Impl {
     // One pass over the sampled nodes: the displayed value (display units) and its range.
     // `x < lo ? x : lo` skips NaN (the comparison is false); `omp simd` lets the compiler
     // split the min/max over vector lanes, which it may not do on its own without
-    // -ffast-math. A row of a field shown node for node is read straight, without the column
-    // table, so the loop vectorises (2 x 512^2 nodes: 0.4 ms instead of 2.5).
+    // -ffast-math. A field shown node for node is read along its rows without the column
+    // table, so that loop loads contiguously.
     auto gather = [&](auto value_at) {
       float* out = v.values.data();
       float lo = INFINITY, hi = -INFINITY;
+      auto pass = [&](size_t row, auto column) {
+#pragma omp simd reduction(min : lo) reduction(max : hi)
+        for (int i = 0; i < tw; ++i) {
+          const float x = static_cast<float>(value_at(row + static_cast<size_t>(column(i))));
+          out[i] = x;
+          lo = x < lo ? x : lo;
+          hi = x > hi ? x : hi;
+        }
+      };
       const bool dense = tw == s.nx;
       for (int j = 0; j < th; ++j, out += tw) {
         const size_t row = static_cast<size_t>(nodeOfTexel(j, th, s.ny)) * static_cast<size_t>(s.nx);
-        if (dense) {
-#pragma omp simd reduction(min : lo) reduction(max : hi)
-          for (int i = 0; i < tw; ++i) {
-            const float x = static_cast<float>(value_at(row + static_cast<size_t>(i)));
-            out[i] = x;
-            lo = x < lo ? x : lo;
-            hi = x > hi ? x : hi;
-          }
-        } else {
-#pragma omp simd reduction(min : lo) reduction(max : hi)
-          for (int i = 0; i < tw; ++i) {
-            const float x = static_cast<float>(value_at(row + static_cast<size_t>(v.columns[i])));
-            out[i] = x;
-            lo = x < lo ? x : lo;
-            hi = x > hi ? x : hi;
-          }
-        }
+        if (dense)
+          pass(row, [](int i) { return i; });
+        else
+          pass(row, [&](int i) { return v.columns[i]; });
       }
       if (std::isfinite(lo) && std::isfinite(hi)) return std::pair<double, double>{lo, hi};
       // An infinite value (a run blowing up): the range of the finite ones, the slow way.
@@ -607,7 +603,7 @@ struct ScenePipeline::Impl {
   // movie does not flicker while a transient passes. The bar then shows round limits (whole
   // multiples of its tick step) around that range, and keeps them until the data leaves
   // them or fills less than half of them: a readable bar whose labels are re-rendered only
-  // now and then, not on every frame (rebuilding both bars cost 2-3 ms of a 13 ms frame).
+  // now and then; a range that followed the data moved them on almost every frame.
   void setRange(ViewState& v, double lo, double hi) {
     if (!v.has_range) {
       v.lo = lo, v.hi = hi;
