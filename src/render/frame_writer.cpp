@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
+#include "render/zero_run_deflate.hpp"
 
 extern char** environ;
 
@@ -58,7 +59,10 @@ std::string encodePng(const std::uint8_t* rgb, int width, int height, int level,
       for (size_t i = 0; i < stride; ++i) row[1 + i] = static_cast<std::uint8_t>(cur[i] - prev[i]);
     }
   }
-  if (deflater == PngDeflater::Libdeflate) {
+  if (deflater == PngDeflater::ZeroRun) {
+    packed.clear();
+    zeroRunDeflate(filtered.data(), filtered.size(), packed);
+  } else if (deflater == PngDeflater::Libdeflate) {
     struct Compressor {
       libdeflate_compressor* c = nullptr;
       int level = 0;
@@ -233,7 +237,8 @@ void FrameWriter::run() {
         char name[64];
         std::snprintf(name, sizeof name, "frame_%06ld.png", frame.index);
         writeFileAtomically(std::filesystem::path(options_.frames_dir) / name,
-                            encodePng(frame.rgb.data(), frame.width, frame.height, options_.png_level));
+                            encodePng(frame.rgb.data(), frame.width, frame.height, options_.png_level,
+                                      options_.deflater));
         png = true;
       }
       if (pipe_fd_ >= 0) {

@@ -31,8 +31,8 @@ struct RgbFrame {
 };
 
 // Which deflate implementation packs a PNG. zlib stays as the reference the benchmark
-// measures libdeflate against.
-enum class PngDeflater { Libdeflate, Zlib };
+// measures the others against; ZeroRun (zero_run_deflate.hpp) ignores `level`.
+enum class PngDeflater { Libdeflate, Zlib, ZeroRun };
 
 // A complete PNG file (8-bit RGB) in memory; `level` as the deflater counts it (libdeflate
 // 1-12, zlib 1-9). Frames use libdeflate level 2: on a 1280x720 cavity frame it packs
@@ -50,7 +50,10 @@ class FrameWriter {
     std::string movie_path;  // empty: no movie
     int width = 1280, height = 720;
     double fps = 30.0;
-    int png_level = 2;  // libdeflate
+    // Frames: zero-run deflate, about half libdeflate level 2's time for files some 15%
+    // larger (bench render prints both); png_level applies to the other deflaters.
+    PngDeflater deflater = PngDeflater::ZeroRun;
+    int png_level = 2;
     CoreShare* cores = nullptr;  // leased from push() until the queue is written (may be null)
     std::size_t queue = 3;  // frames waiting to be written before push() blocks
   };

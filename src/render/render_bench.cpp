@@ -49,9 +49,19 @@ int benchRender(bool json) {
       if (std::chrono::duration<double>(t3 - begin).count() > kSeconds && frame_ms.size() >= 10) break;
     }
     // PNG compression runs on the writer thread, beside rendering: reported, not in fps.
-    const auto p0 = clock::now();
-    const std::string png = encodePng(rgb.data(), kWidth, kHeight);
-    const double png_ms = std::chrono::duration<double, std::milli>(clock::now() - p0).count();
+    // Each deflater packs the last frame 7 times, alternating; the best time of each counts.
+    auto best_encode = [&](PngDeflater d, std::string& png) {
+      double best = 1e30;
+      for (int k = 0; k < 7; ++k) {
+        const auto p0 = clock::now();
+        png = encodePng(rgb.data(), kWidth, kHeight, 2, d);
+        best = std::min(best, std::chrono::duration<double, std::milli>(clock::now() - p0).count());
+      }
+      return best;
+    };
+    std::string png, png_libdeflate;
+    const double libdeflate_ms = best_encode(PngDeflater::Libdeflate, png_libdeflate);
+    const double png_ms = best_encode(PngDeflater::ZeroRun, png);
 
     auto mean = [](const std::vector<double>& v) {
       double s = 0;
@@ -68,9 +78,10 @@ int benchRender(bool json) {
           "{\"bench\":\"render\",\"width\":%d,\"height\":%d,\"field\":[%d,%d],\"particles\":%d,"
           "\"trajectory_points\":%d,\"frames\":%zu,\"fps\":%.2f,\"ms_per_frame\":%.2f,\"median_ms\":%.2f,"
           "\"update_ms\":%.2f,\"draw_ms\":%.2f,\"readback_ms\":%.2f,\"png_ms\":%.2f,\"png_bytes\":%zu,"
-          "\"gl\":\"%s\"}\n",
+          "\"png_libdeflate_ms\":%.2f,\"png_libdeflate_bytes\":%zu,\"gl\":\"%s\"}\n",
           kWidth, kHeight, kNodes, kNodes, kParticles, kTrail, frame_ms.size(), fps, ms, median(frame_ms),
-          mean(update_ms), mean(draw_ms), mean(read_ms), png_ms, png.size(), context.glDescription());
+          mean(update_ms), mean(draw_ms), mean(read_ms), png_ms, png.size(), libdeflate_ms, png_libdeflate.size(),
+          context.glDescription());
     } else {
       std::printf("render benchmark: %dx%d, %dx%d temperature field, %d discs, %d-point trajectories\n", kWidth,
                   kHeight, kNodes, kNodes, kParticles, kTrail);
@@ -81,7 +92,10 @@ int benchRender(bool json) {
       std::printf("    scene update    %.1f ms (CPU: arrays, colours)\n", mean(update_ms));
       std::printf("    draw            %.1f ms (llvmpipe)\n", mean(draw_ms));
       std::printf("    read-back       %.1f ms\n", mean(read_ms));
-      std::printf("  PNG encode        %.1f ms, %zu kB (writer thread, not in fps)\n", png_ms, png.size() / 1024);
+      std::printf("  PNG encode        %.1f ms, %zu kB (zero-run deflate; writer thread, not in fps)\n", png_ms,
+                  png.size() / 1024);
+      std::printf("    libdeflate 2    %.1f ms, %zu kB (time ratio %.2f)\n", libdeflate_ms, png_libdeflate.size() / 1024,
+                  png_ms / libdeflate_ms);
     }
     return 0;
   } catch (const std::exception& e) {
