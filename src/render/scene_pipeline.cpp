@@ -104,8 +104,15 @@ void niceTicks(double lo, double hi, vtkDoubleArray* ticks, std::string& format)
     return;
   }
   const double step = niceStep(span);
-  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * span; t += step)
-    ticks->InsertNextValue(std::abs(t) < 1e-12 * step ? 0.0 : t);
+  // Whole multiples of the step, a tick within rounding of an end put exactly on it: the
+  // scalar bar leaves out labels that fall outside its range, even by 1e-16.
+  const long first = static_cast<long>(std::ceil(lo / step - 1e-9)), last = static_cast<long>(std::floor(hi / step + 1e-9));
+  for (long k = first; k <= last; ++k) {
+    double t = static_cast<double>(k) * step;
+    if (std::abs(t - lo) < 1e-9 * span) t = lo;
+    if (std::abs(t - hi) < 1e-9 * span) t = hi;
+    ticks->InsertNextValue(k == 0 ? 0.0 : t);
+  }
   const double largest = std::max(std::abs(lo), std::abs(hi));
   if (step >= 1e-4 && largest < 1e6) {
     const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
@@ -612,7 +619,9 @@ struct ScenePipeline::Impl {
       v.hi = hi > v.hi ? hi : v.hi + 0.1 * (hi - v.hi);
     }
     const double span = v.hi - v.lo, bar_span = v.bar_hi - v.bar_lo;
-    const bool outside = v.lo < v.bar_lo || v.hi > v.bar_hi;
+    // Rounding-size excursions (a wall temperature of 1 - 1e-15) do not count as leaving.
+    const double slack = 1e-6 * std::max(span, bar_span);
+    const bool outside = v.lo < v.bar_lo - slack || v.hi > v.bar_hi + slack;
     if (v.has_range && !outside && span >= 0.5 * bar_span) return;
     v.has_range = true;
     // Limits on the grid of the step that niceTicks will choose for them, so that both ends

@@ -272,6 +272,9 @@ TEST(ScenePipeline, ColourBarKeepsRoundLimitsWhileTheDataStaysInside) {
   scene.update(ramp(0.05, 0.8));  // inside, and still more than half of the bar
   EXPECT_DOUBLE_EQ(scene.viewRange(0)[0], 0.0);
   EXPECT_NEAR(scene.viewRange(0)[1], 1.0, 1e-12);
+  scene.update(ramp(-1e-13, 1.0 + 1e-13));  // rounding beyond the ends is not leaving the bar
+  EXPECT_DOUBLE_EQ(scene.viewRange(0)[0], 0.0);
+  EXPECT_NEAR(scene.viewRange(0)[1], 1.0, 1e-12);
   scene.update(ramp(0.0, 2.3));  // out: new round limits around it, at once
   const auto r = scene.viewRange(0);
   EXPECT_DOUBLE_EQ(r[0], 0.0);
