@@ -74,7 +74,11 @@ int benchSlowdown(const SlowdownOptions& o) {
           full_step_s[frames] += std::chrono::duration<double>(clock::now() - q0).count();
           ++full_steps[frames];
         }
-        if (frames && (s + o.every / 2) % o.every == 0) {
+        if (frames && o.team_toggle_steps > 0) {
+          const int phase = (s + o.every / 2) % o.every;  // 0 where a frame would be published
+          if (phase == 0) cores.acquire();
+          if (phase == std::min(o.team_toggle_steps, o.every - 1)) cores.release();
+        } else if (frames && (s + o.every / 2) % o.every == 0) {
           const auto s0 = clock::now();
           auto snap = sim.snapshot(request);
           snapshot_s += std::chrono::duration<double>(clock::now() - s0).count();
@@ -133,9 +137,14 @@ int benchSlowdown(const SlowdownOptions& o) {
           with, without, ratio, median, sorted.front(), sorted.back(), frames, dropped, after.mean_ms_per_frame,
           after.mean_encode_ms, snapshot_ms, mean_ms(0), mean_ms(1), cores.totalThreads());
     } else {
-      std::printf("rendering slowdown: %s %dx%d, a %dx%d frame (%zu views) every %d steps, %d OpenMP threads\n",
-                  spec.name.c_str(), o.nx, o.ny, render.width(), render.height(), spec.render.views.size(), o.every,
-                  cores.totalThreads());
+      if (o.team_toggle_steps > 0)
+        std::printf("team-toggle cost: %s %dx%d, %d of every %d steps on one OpenMP thread fewer, no frames, %d OpenMP "
+                    "threads\n",
+                    spec.name.c_str(), o.nx, o.ny, o.team_toggle_steps, o.every, cores.totalThreads());
+      else
+        std::printf("rendering slowdown: %s %dx%d, a %dx%d frame (%zu views) every %d steps, %d OpenMP threads\n",
+                    spec.name.c_str(), o.nx, o.ny, render.width(), render.height(), spec.render.views.size(), o.every,
+                    cores.totalThreads());
       std::printf("  %ld steps each way in %d ABBA groups of %d-step blocks\n", steps, o.groups, o.block_steps);
       std::printf(
           "  with frames     %.3f s  (%ld frames, %ld dropped; %.1f ms to draw, %.1f to encode, %.1f to take the "

@@ -86,6 +86,10 @@ int runCli(int argc, char** argv) {
   bench_cmd->add_option("--every", bench.every, "slowdown: steps between frames")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  bench_cmd
+      ->add_option("--team-toggle", bench.team_toggle,
+                   "slowdown: no frames; run N of every --every steps on one thread fewer (the cost of the team change)")
+      ->check(CLI::NonNegativeNumber);
 
   try {
     app.parse(argc, argv);

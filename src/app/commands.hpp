@@ -35,6 +35,7 @@ struct BenchOptions {
   double seconds = 1.0;
   std::string case_path = "cases/natural-convection-cavity.toml";  // slowdown: the run to measure
   int every = 50;                                                  // slowdown: steps between frames
+  int team_toggle = 0;  // slowdown: > 0 measures the OpenMP team change alone (SlowdownOptions)
 };
 
 int runCommand(const RunOptions& options);

@@ -23,6 +23,7 @@ int benchCommand(const BenchOptions& options) {
     s.case_path = options.case_path;
     if (options.nx > 0) s.nx = options.nx, s.ny = options.ny;
     s.every = options.every;
+    s.team_toggle_steps = options.team_toggle;
     s.json = options.json;
     return benchSlowdown(s);
   }

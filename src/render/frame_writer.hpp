@@ -35,8 +35,8 @@ struct RgbFrame {
 enum class PngDeflater { Libdeflate, Zlib, ZeroRun };
 
 // A complete PNG file (8-bit RGB) in memory; `level` as the deflater counts it (libdeflate
-// 1-12, zlib 1-9). Frames use libdeflate level 2: on a 1280x720 cavity frame it packs
-// 2.7 MB into 129 kB in 6.6 ms, where zlib level 1 took 9.3 ms for 171 kB (this machine).
+// 1-12, zlib 1-9; ZeroRun has none). Line plots use the default, libdeflate level 2; frames
+// use ZeroRun (FrameWriter::Options).
 std::string encodePng(const std::uint8_t* rgb, int width, int height, int level = 2,
                       PngDeflater deflater = PngDeflater::Libdeflate);
 
