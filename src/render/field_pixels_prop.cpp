@@ -22,7 +22,6 @@ FieldPixelsProp::~FieldPixelsProp() {
 void FieldPixelsProp::ReleaseGraphicsResources(vtkWindow* window) {
   if (framebuffer_) framebuffer_->ReleaseGraphicsResources(window);
   if (texture_) texture_->ReleaseGraphicsResources(window);
-  attached_width_ = attached_height_ = 0;
 }
 
 int FieldPixelsProp::RenderOpaqueGeometry(vtkViewport* viewport) {
@@ -35,8 +34,9 @@ int FieldPixelsProp::RenderOpaqueGeometry(vtkViewport* viewport) {
     framebuffer_ = vtkOpenGLFramebufferObject::New();
   }
   texture_->SetContext(window);
-  if (static_cast<int>(texture_->GetWidth()) != rect_.width ||
-      static_cast<int>(texture_->GetHeight()) != rect_.height || !texture_->GetHandle()) {
+  const bool new_storage = static_cast<int>(texture_->GetWidth()) != rect_.width ||
+                           static_cast<int>(texture_->GetHeight()) != rect_.height || !texture_->GetHandle();
+  if (new_storage) {
     texture_->SetMinificationFilter(vtkTextureObject::Nearest);
     texture_->SetMagnificationFilter(vtkTextureObject::Nearest);
     texture_->Create2DFromRaw(rect_.width, rect_.height, 4, VTK_UNSIGNED_CHAR, pixels_.data());
@@ -53,10 +53,7 @@ int FieldPixelsProp::RenderOpaqueGeometry(vtkViewport* viewport) {
   state->PushReadFramebufferBinding();
   framebuffer_->SetContext(window);
   framebuffer_->Bind(GL_READ_FRAMEBUFFER);
-  if (attached_width_ != rect_.width || attached_height_ != rect_.height) {
-    framebuffer_->AddColorAttachment(0, texture_);
-    attached_width_ = rect_.width, attached_height_ = rect_.height;
-  }
+  if (new_storage) framebuffer_->AddColorAttachment(0, texture_);
   framebuffer_->ActivateReadBuffer(0);
   // Extents are {x0, x1, y0, y1}, the upper bounds exclusive, as glBlitFramebuffer takes them.
   const int source[4] = {0, rect_.width, 0, rect_.height};

@@ -46,7 +46,6 @@ class FieldPixelsProp : public vtkProp {
   PixelRect rect_;
   vtkTextureObject* texture_ = nullptr;
   vtkOpenGLFramebufferObject* framebuffer_ = nullptr;  // reads from texture_
-  int attached_width_ = 0, attached_height_ = 0;
 };
 
 }  // namespace thermosed

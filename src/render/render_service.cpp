@@ -18,7 +18,6 @@ RenderService::RenderService(const RenderSpec& spec, std::string frames_dir, std
     : spec_(spec),
       width_(width > 0 ? width : spec.width),
       height_(height > 0 ? height : spec.height),
-      cores_(cores),
       // A movie with dropped frames would play unevenly in simulation time.
       buffer_(every_frame || !movie_path.empty() ? SnapshotBuffer::Mode::EveryFrame : SnapshotBuffer::Mode::LatestOnly,
               2),

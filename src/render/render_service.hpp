@@ -89,7 +89,6 @@ class RenderService {
 
   RenderSpec spec_;
   int width_, height_;
-  CoreShare* cores_;
   SnapshotBuffer buffer_;
   CoreShare::QueueLease busy_;  // the render thread's core, taken in publish()
   std::unique_ptr<FrameWriter> writer_;

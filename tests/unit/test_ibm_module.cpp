@@ -36,6 +36,15 @@ TEST(IbmModule, HeatBalanceOfDirichletBodyInClosedAdiabaticBox) {
 }
 
 namespace {
+// The order a run uses: forces and sources before the collision, body update after.
+void stepWithBodies(ImmersedBodies& ibm, Lattice& lat, int steps) {
+  for (int s = 0; s < steps; ++s) {
+    ibm.beforeCollision(lat);
+    lat.advance(1);
+    ibm.afterStep(lat);
+  }
+}
+
 // A periodic thermal box, tau_f = tau_g = 0.8.
 LatticeConfig periodicThermalBox(int nx, int ny) {
   LatticeConfig cfg;
@@ -67,11 +76,7 @@ BodyDiagnostics periodicFlow(int forcing_iterations, int thermal_iterations, int
     m.ux = 0.05;
     return m;
   });
-  for (int s = 0; s < steps; ++s) {
-    ibm.beforeCollision(*lat);
-    lat->advance(1);
-    ibm.afterStep(*lat);
-  }
+  stepWithBodies(ibm, *lat, steps);
   return ibm.bodyDiagnostics(0);
 }
 }  // namespace
@@ -149,11 +154,7 @@ TEST(IbmModule, CompletedMomentsCarryTheHalfForceTheLatticeMomentsMiss) {
   ibm.requireFields(cfg);
   auto lat = Lattice::create(cfg);
   lat->initialize([](int, int) { return NodeMoments{}; });
-  for (int s = 0; s < 1500; ++s) {
-    ibm.beforeCollision(*lat);
-    lat->advance(1);
-    ibm.afterStep(*lat);
-  }
+  stepWithBodies(ibm, *lat, 1500);
   MacroFields raw, done;
   lat->computeMoments(raw);
   done = raw;
@@ -207,11 +208,7 @@ TEST(IbmModule, DiagnosticsSnapshotAndSurfaceCsv) {
   EXPECT_TRUE(cfg.heat_source_field);
   auto lat = Lattice::create(cfg);
   lat->initialize([](int, int) { return NodeMoments{}; });
-  for (int s = 0; s < 5; ++s) {
-    ibm.beforeCollision(*lat);
-    lat->advance(1);
-    ibm.afterStep(*lat);
-  }
+  stepWithBodies(ibm, *lat, 5);
   std::map<std::string, double> d;
   ibm.diagnostics(*lat, d);
   for (const char* k : {"disc.fx", "disc.fy", "disc.torque", "disc.heat_rate", "disc.nusselt",
