@@ -9,6 +9,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Rebuilds of several checkouts share one compiler cache where ccache is installed.
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
 
 option(THERMOSED_NATIVE "Tune the kernels for the build machine (-march=native)" ON)
 option(THERMOSED_WITH_RENDER "Build the VTK/OSMesa render side" ON)
@@ -39,13 +44,15 @@ endif()
 file(GLOB_RECURSE THERMOSED_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/render/gl_forward\\.cpp$")  # OBJECT library below
+list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/bench/micro/.*")  # Google Benchmark programs
 if(NOT THERMOSED_WITH_RENDER)
   list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/render/.*")
+  list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/bench/render_bench\\.cpp$")
   # The VTK XML exports need only VTK's IO modules, not OpenGL: they stay in a build
   # without the render side (e.g. ThreadSanitizer) whenever VTK is installed.
   find_package(VTK 9.1 QUIET COMPONENTS CommonCore CommonDataModel IOXML)
   if(NOT VTK_FOUND)
-    list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/io/vtk_.*")
+    list(FILTER THERMOSED_SOURCES EXCLUDE REGEX ".*/src/output/vtk_.*")
   endif()
 endif()
 
@@ -61,7 +68,7 @@ set_source_files_properties(${THERMOSED_SOURCES} PROPERTIES COMPILE_OPTIONS "-O3
 if(THERMOSED_NATIVE)
   # The fused kernel is ~25% faster with full-width AVX-512 where the CPU has it
   # (GCC defaults to 256-bit vectors); harmless elsewhere.
-  set_source_files_properties(src/lattice/lattice_impl.cpp src/perf/stream_triad.cpp
+  set_source_files_properties(src/lattice/lattice_impl.cpp src/bench/stream_triad.cpp
     PROPERTIES COMPILE_OPTIONS "-O3;-mprefer-vector-width=512")
 endif()
 # sqrt without errno, so that the loop colouring a speed view vectorises; nothing in this
@@ -108,4 +115,4 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
-add_subdirectory(bench)
+add_subdirectory(src/bench/micro)

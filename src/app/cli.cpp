@@ -60,6 +60,7 @@ int runCli(int argc, char** argv) {
   run_cmd->add_flag("--every-frame", run.every_frame, "the simulation waits for the renderer (no dropped frames)");
   run_cmd->add_flag("--gui", run.interactive, "open the interactive window");
   run_cmd->add_flag("--quiet", run.quiet, "no report and no progress output");
+  run_cmd->add_flag("--profile", run.profile, "print the time spent in each named step at the end");
 
   ValidateOptions validate;
   auto* val_cmd = app.add_subcommand("validate", "run the validation checks against analytic and published results");

@@ -5,37 +5,44 @@
 #include <filesystem>
 
 #include "app/commands.hpp"
-#include "io/case_file.hpp"
-#include "io/units.hpp"
-#include "sim/run_case.hpp"
+#include "coupling/features.hpp"
+#include "input/case_file.hpp"
+#include "input/units.hpp"
+#include "runner/case_run.hpp"
 
 namespace thermosed {
 
 int runCommand(const RunOptions& options) {
+  if (options.interactive) {
+    // Said plainly rather than ignored: the ImGui/GLFW window is not part of this build yet.
+    std::fprintf(stderr, "thermosed: --gui: the interactive window is not available yet; use --frames DIR or --movie FILE.mp4\n");
+    return 2;
+  }
   CaseSpec spec;
   LatticeSetup setup;
   try {
-    spec = loadCase(options.case_path, options.sets);
+    spec = loadCase(options.case_path, options.sets, caseSchema());
     setup = convertUnits(spec);
   } catch (const CaseError& e) {
     std::fprintf(stderr, "thermosed: %s\n", e.what());
     return 2;
   }
 
-  RunOptions resolved = options;
-  if (resolved.steps) setup.steps = *resolved.steps;
-  if (resolved.out_dir.empty()) resolved.out_dir = (std::filesystem::path("out") / spec.name).string();
+  OutputOptions output = options;
+  if (output.steps) setup.steps = *output.steps;
+  if (output.out_dir.empty()) output.out_dir = (std::filesystem::path("out") / spec.name).string();
 
-  if (!resolved.quiet) {
+  if (!output.quiet) {
     std::printf("thermosed %s: case %s (%s)\n%s", THERMOSED_VERSION, spec.name.c_str(), spec.source_path.c_str(),
                 setup.report().c_str());
-    std::printf("  %-14s%s\n", "output", resolved.out_dir.c_str());
+    std::printf("  %-14s%s\n", "output", output.out_dir.c_str());
     std::fflush(stdout);
   }
   for (const auto& w : setup.warnings) std::fprintf(stderr, "thermosed: warning: %s\n", w.c_str());
 
   try {
-    return runSimulation(spec, setup, resolved);
+    CaseRun run(spec, setup, output);
+    return run.execute();
   } catch (const CaseError& e) {
     std::fprintf(stderr, "thermosed: %s\n", e.what());
     return 2;

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 
 namespace thermosed::ibm {
 
@@ -104,6 +104,6 @@ void bodiesToJson(const CaseSpec& spec, Json& out) {
 
 }  // namespace
 
-void registerBodyCaseTable() { registerCaseTable({"body", /*array=*/true, parseBody, bodiesToJson, nullptr}); }
+CaseTable bodyCaseTable() { return {"body", /*array=*/true, parseBody, bodiesToJson, nullptr}; }
 
 }  // namespace thermosed::ibm

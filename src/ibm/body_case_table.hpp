@@ -1,9 +1,10 @@
 #pragma once
-// The [[body]] tables of a case file (keys in ibm/body_spec.hpp), through the case-file
-// table registry (io/case_file.hpp). Registered by registerFeatureCaseTables().
+// The [[body]] tables of a case file (keys in ibm/body_spec.hpp), a table of the case
+// reader (input/case_file.hpp) that src/coupling/features.cpp hands to it.
 #include <vector>
 
 #include "ibm/body_spec.hpp"
+#include "input/case_file.hpp"
 
 namespace thermosed::ibm {
 
@@ -12,6 +13,6 @@ struct BodyList {
   std::vector<BodySpec> bodies;
 };
 
-void registerBodyCaseTable();
+CaseTable bodyCaseTable();
 
 }  // namespace thermosed::ibm

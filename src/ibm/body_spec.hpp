@@ -40,10 +40,12 @@
 #include <vector>
 
 #include "ibm/delta_kernel.hpp"
+#include "sim/body_state.hpp"
 
 namespace thermosed::ibm {
 
-enum class ThermalCondition { None, Dirichlet, Neumann };
+// The body state's thermal condition (sim/body_state.hpp), under the ibm:: name too.
+using thermosed::ThermalCondition;
 enum class NeumannScheme { FluxJump, LineSource };
 enum class InternalFluid { Auto, On, Off };
 

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/atomic_file.hpp"
+#include "util/atomic_file.hpp"
 
 namespace thermosed::ibm {
 

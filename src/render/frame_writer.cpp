@@ -15,7 +15,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "io/atomic_file.hpp"
+#include "util/atomic_file.hpp"
 #include "render/zero_run_deflate.hpp"
 
 extern char** environ;

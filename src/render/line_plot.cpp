@@ -18,7 +18,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "io/atomic_file.hpp"
+#include "util/atomic_file.hpp"
 #include "render/frame_writer.hpp"
 #include "render/offscreen_context.hpp"
 

@@ -6,7 +6,7 @@
 //   RenderService render(spec.render, frames_dir, movie_path, width, height, every_frame);
 //   request.merge(render.request());            // fields the scene needs
 //   ... every spec.render.every steps:
-//   render.publish(std::make_shared<const Snapshot>(buildSnapshot(request)));
+//   render.publish(simulation.snapshot(request));  // Simulation::snapshot, src/sim/simulation.hpp
 //   ... at the end, or when Ctrl-C stopped the loop:
 //   render.finish();                            // last frame drawn, files closed
 //
@@ -21,7 +21,7 @@
 #include <string>
 #include <thread>
 
-#include "io/case_spec.hpp"
+#include "input/case_spec.hpp"
 #include "sim/snapshot.hpp"
 #include "sim/snapshot_buffer.hpp"
 #include "util/core_share.hpp"

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "io/case_spec.hpp"
+#include "input/case_spec.hpp"
 #include "sim/snapshot.hpp"
 
 class vtkRenderWindow;

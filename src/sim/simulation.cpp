@@ -7,19 +7,31 @@
 
 namespace thermosed {
 
-Simulation::Simulation(const CaseSpec& spec, const LatticeSetup& setup,
-                       std::vector<std::unique_ptr<SimulationModule>> modules)
-    : spec_(spec), setup_(setup), modules_(std::move(modules)) {
+Simulation::Simulation(SimulationSetup setup, std::vector<std::unique_ptr<SimulationModule>> modules,
+                       BodyState bodies)
+    : setup_(std::move(setup)), modules_(std::move(modules)), bodies_(std::move(bodies)) {
   LatticeConfig cfg = setup_.lattice;
   for (const auto& m : modules_) m->requireFields(cfg);
   lattice_ = Lattice::create(cfg);
-  lattice_->initialize([&](int x, int y) { return initialState(spec_, setup_, x, y); });
+  if (setup_.initial)
+    lattice_->initialize(setup_.initial);
+  else
+    lattice_->initialize([](int, int) { return NodeMoments{}; });
 }
 
-void Simulation::step() {
-  for (auto& m : modules_) m->beforeCollision(*lattice_);
-  lattice_->advance(1);
-  for (auto& m : modules_) m->afterStep(*lattice_);
+void Simulation::step(PhaseTimes* times) {
+  for (auto& m : modules_) {
+    PhaseTimes::Scope t(times, m->name());
+    m->beforeCollision(*lattice_);
+  }
+  {
+    PhaseTimes::Scope t(times, "lattice");
+    lattice_->advance(1);
+  }
+  for (auto& m : modules_) {
+    PhaseTimes::Scope t(times, m->name());
+    m->afterStep(*lattice_);
+  }
 }
 
 std::shared_ptr<Snapshot> Simulation::reusableSnapshot() const {
@@ -50,7 +62,7 @@ std::shared_ptr<Snapshot> Simulation::reusableSnapshot() const {
 
 std::shared_ptr<Snapshot> Simulation::snapshot(const SnapshotRequest& request) const {
   auto snap = reusableSnapshot();
-  snap->case_name = spec_.name;
+  snap->case_name = setup_.name;
   snap->step = stepsDone();
   snap->time = time();
   snap->dx = setup_.dx;
@@ -86,14 +98,14 @@ std::shared_ptr<Snapshot> Simulation::snapshot(const SnapshotRequest& request) c
   if (request.particles) {
     for (const auto& mod : modules_) mod->fillSnapshot(*snap);
     if (request.trajectory_length > 0) {
-      // Trajectories are sampled at snapshot times, kept to the requested length.
-      trajectories_.resize(snap->particles.size());
+      // Trajectories are sampled at snapshot times, kept to the requested length, by id.
+      snap->trajectories.resize(snap->particles.size());
       for (std::size_t i = 0; i < snap->particles.size(); ++i) {
-        auto& t = trajectories_[i];
+        auto& t = trajectories_[snap->particles[i].id];
         t.push_back(snap->particles[i].position);
         if (static_cast<int>(t.size()) > request.trajectory_length) t.erase(t.begin());
+        snap->trajectories[i] = t;
       }
-      snap->trajectories = trajectories_;
     }
   }
   return snap;
@@ -109,8 +121,10 @@ std::map<std::string, double> Simulation::diagnosticsFrom(const MacroFields& m) 
   std::map<std::string, double> out;
   DiagnosticScales scales;
   scales.length = setup_.length_scale;
-  scales.temperature_difference = spec_.heat.temperature_difference;
-  scales.alpha = setup_.alpha;
+  scales.temperature_difference = setup_.temperature_difference;
+  // alpha = c_s^2 (tau_g - 1/2) (physics.md Sec. 2.3), of the live relaxation time.
+  const LatticeConfig& live = lattice_->config();
+  scales.alpha = live.thermal ? (live.tau_g - 0.5) / 3.0 : 0.0;
   addFieldDiagnostics(m, lattice_->config(), scales, out);
   for (const auto& mod : modules_) mod->diagnostics(*lattice_, out);
   return out;

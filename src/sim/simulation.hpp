@@ -4,16 +4,29 @@
 // snapshot requests and reports its health. Lattice units throughout.
 #include <memory>
 #include <mutex>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
-#include "io/case_spec.hpp"
-#include "io/units.hpp"
 #include "lattice/lattice.hpp"
+#include "sim/body_state.hpp"
 #include "sim/module.hpp"
 #include "sim/snapshot.hpp"
+#include "util/phase_times.hpp"
 
 namespace thermosed {
+
+// What a Simulation is built from: the lattice, its initial state and the scales that
+// turn lattice figures into reported ones. Tests and benchmarks fill it in a few lines;
+// a case file's is made by src/coupling/simulation_from_case.cpp.
+struct SimulationSetup {
+  std::string name = "simulation";
+  LatticeConfig lattice;
+  Lattice::InitialState initial;  // node (x, y) -> moments; empty: rest, rho = 1, T = 0
+  double dx = 1.0, dt = 1.0;      // metres per node spacing, seconds per step (snapshots)
+  double length_scale = 1.0;      // L in nodes, for the wall Nusselt numbers
+  double temperature_difference = 1.0;  // dT of those Nusselt numbers
+};
 
 struct HealthReport {
   bool ok = true;
@@ -23,10 +36,12 @@ struct HealthReport {
 
 class Simulation {
  public:
-  Simulation(const CaseSpec& spec, const LatticeSetup& setup,
-             std::vector<std::unique_ptr<SimulationModule>> modules = {});
+  explicit Simulation(SimulationSetup setup, std::vector<std::unique_ptr<SimulationModule>> modules = {},
+                      BodyState bodies = {});
 
-  void step();
+  // One time step: every module's beforeCollision, the lattice, every module's afterStep.
+  // With `times`, each part is timed under its name ("lattice", or the module's name).
+  void step(PhaseTimes* times = nullptr);
   long stepsDone() const { return lattice_->stepsDone(); }
   double time() const { return static_cast<double>(stepsDone()) * setup_.dt; }
 
@@ -42,18 +57,23 @@ class Simulation {
 
   const Lattice& lattice() const { return *lattice_; }
   Lattice& lattice() { return *lattice_; }
-  const LatticeSetup& setup() const { return setup_; }
+  const SimulationSetup& setup() const { return setup_; }
   const std::vector<std::unique_ptr<SimulationModule>>& modules() const { return modules_; }
+  // Position, velocity and thermal state of every body and particle, by id.
+  const BodyState& bodies() const { return bodies_; }
+  BodyState& bodies() { return bodies_; }
 
  private:
   std::map<std::string, double> diagnosticsFrom(const MacroFields& m) const;
   std::shared_ptr<Snapshot> reusableSnapshot() const;
 
-  CaseSpec spec_;
-  LatticeSetup setup_;
+  SimulationSetup setup_;
   std::vector<std::unique_ptr<SimulationModule>> modules_;
+  BodyState bodies_;
   std::unique_ptr<Lattice> lattice_;
-  mutable std::vector<std::vector<Eigen::Vector2d>> trajectories_;
+  // Sampled centre positions by body id: a removed body's path goes with it, and a new
+  // one never inherits another's.
+  mutable std::unordered_map<int, std::vector<Eigen::Vector2d>> trajectories_;
   // Snapshots whose last holder let go come back here to be refilled: fresh field
   // buffers cost page faults and zero-filling (a 1024^2 snapshot took 21 ms, 8 ms reused).
   // Shared with the snapshots' deleters, which may run on another thread after we are gone.

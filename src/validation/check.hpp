@@ -2,9 +2,12 @@
 // One validation check: a computed number against an analytic or published reference.
 // `thermosed validate` runs the registered checks (src/validation/suite.cpp) and prints
 // them; the ctest validation tests call the same functions.
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "output/plot_spec.hpp"
 
 namespace thermosed {
 
@@ -32,6 +35,9 @@ CheckResult makeCheck(std::string name, double value, double reference, double t
 struct ValidationContext {
   std::string out_dir;  // where checks may write CSV and PNG files
   bool quick = false;   // reduced resolution (ctest), false = the resolution that meets the tolerance
+  // Draws a plot into a PNG file; empty when pictures cannot be made (a build without the
+  // render side), and then checks write only their CSV.
+  std::function<void(const PlotSpec&, const std::filesystem::path&)> plot;
 };
 
 struct CheckGroup {

@@ -7,11 +7,10 @@
 #include <sstream>
 
 #include "ibm/delta_kernel.hpp"
-#include "io/atomic_file.hpp"
+#include "util/atomic_file.hpp"
 #include "validation/grid_convergence.hpp"
 #include "validation/ibm_scenarios.hpp"
 #ifdef THERMOSED_WITH_RENDER
-#include "render/line_plot.hpp"
 #endif
 
 namespace thermosed {
@@ -456,8 +455,7 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
     writeFileAtomically(std::filesystem::path(ctx.out_dir) / "ibm_convergence.csv", f.str());
   }
   std::string plot_note = "; no PNG (built without the render side)";
-#ifdef THERMOSED_WITH_RENDER
-  if (!ctx.out_dir.empty()) {
+  if (!ctx.out_dir.empty() && ctx.plot) {
     try {
       PlotSpec plot;
       plot.title = "Heated cylinder Re = 20, Pr = 0.7: error vs D (diffusive scaling)";
@@ -491,13 +489,12 @@ std::vector<CheckResult> ibmConvergenceChecks(const ValidationContext& ctx) {
         slope.y.push_back(1.5 * y0 * Ds[0] / Ds[i]);
       }
       plot.series.push_back(slope);
-      writeLinePlot(plot, std::filesystem::path(ctx.out_dir) / "ibm_convergence.png");
+      ctx.plot(plot, std::filesystem::path(ctx.out_dir) / "ibm_convergence.png");
       plot_note = "; PNG ibm_convergence.png";
     } catch (const std::exception& e) {
       plot_note = std::string("; no PNG: ") + e.what();
     }
   }
-#endif
   const char* src = "physics.md Sec. 6.1 [R]: a diffuse-interface IBM converges at first order (order 1 +- 0.5 [D]); "
                     "order of the two-term least-squares fit, Eca & Hoekstra 2014 (J. Comput. Phys. 262:104)";
   const char* src_rich = "report: three-grid Richardson order (Roache 1998), one error term assumed";

@@ -4,7 +4,7 @@
 #include <memory>
 #include <numbers>
 
-#include "ibm/immersed_bodies.hpp"
+#include "ibm/ibm_scene.hpp"
 #include "lattice/lattice.hpp"
 
 namespace thermosed::validation {
@@ -15,23 +15,14 @@ using ibm::ThermalCondition;
 
 namespace {
 
-// A lattice with its immersed bodies, stepped as the time loop does (module.hpp).
+// A lattice with its immersed bodies, stepped as the time loop does (Simulation::step).
 struct IbmSim {
-  std::unique_ptr<ImmersedBodies> ibm;
-  std::unique_ptr<Lattice> lat;
-  IbmSim(LatticeConfig cfg, std::vector<BodySpec> bodies, const Lattice::InitialState& init) {
-    ibm = std::make_unique<ImmersedBodies>(std::move(bodies), cfg);
-    ibm->requireFields(cfg);
-    lat = Lattice::create(cfg);
-    lat->initialize(init);
-  }
-  void step(int n) {
-    for (int i = 0; i < n; ++i) {
-      ibm->beforeCollision(*lat);
-      lat->advance(1);
-      ibm->afterStep(*lat);
-    }
-  }
+  ibm::IbmScene scene;
+  ImmersedBodies* ibm;
+  Lattice* lat;
+  IbmSim(LatticeConfig cfg, std::vector<BodySpec> bodies, const Lattice::InitialState& init)
+      : scene(ibm::makeIbmScene(cfg, std::move(bodies), init)), ibm(scene.bodies), lat(&scene.lattice()) {}
+  void step(int n) { scene.step(n); }
 };
 
 bool relClose(double a, double b, double tol) {

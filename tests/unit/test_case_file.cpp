@@ -14,10 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "app/progress.hpp"
-#include "io/case_file.hpp"
-#include "io/case_file_toml.hpp"
-#include "io/units.hpp"
+#include "coupling/features.hpp"
+#include "runner/progress.hpp"
+#include "input/case_file.hpp"
+#include "input/case_file_toml.hpp"
+#include "input/units.hpp"
 
 using namespace thermosed;
 namespace fs = std::filesystem;
@@ -346,10 +347,13 @@ TEST(UnitConversion, CouetteCaseWallSpeedInLatticeUnits) {
 
 TEST(UnitConversion, ShippedCasesLoad) {
   // Every case in cases/ must pass the same strict checks as user cases.
-  for (const char* name : {"natural-convection-cavity", "poiseuille", "couette", "conduction"}) {
-    const std::string path = std::string(THERMOSED_SOURCE_DIR) + "/cases/" + name + ".toml";
-    EXPECT_NO_THROW(convertUnits(loadCase(path))) << path;
+  int cases = 0;
+  for (const auto& entry : fs::directory_iterator(THERMOSED_SOURCE_DIR "/cases")) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(convertUnits(loadCase(entry.path().string(), {}, caseSchema()))) << entry.path();
+    ++cases;
   }
+  EXPECT_GE(cases, 9);
 }
 
 TEST(InitialState, LinearAndTaylorGreen) {
@@ -378,51 +382,58 @@ TEST(CaseJson, EveryDefaultIsFilled) {
     EXPECT_NE(j.find(key), std::string::npos) << key << " missing in " << j;
 }
 
-TEST(CaseRegistry, FeatureTableHook) {
-  // A later feature's [[probe]] array: parsed in order, unknown keys located by element.
+TEST(CaseSchema, FeatureTables) {
+  // A feature's [[probe]] array, handed to the reader in its schema: parsed in order,
+  // unknown keys located by element; a reader without it does not know the table.
   struct Probes {
     std::vector<Eigen::Vector2d> at;
   };
-  registerCaseTable({"probe", true,
-                     [](TableReader& t, CaseSpec& spec) {
-                       Eigen::Vector2d p(0, 0);
-                       t.require("position");
-                       t.read("position", p);
-                       if (p.x() < 0 || p.x() > spec.nx - 1) t.fail("position", "is outside the domain");
-                       spec.extensions.get<Probes>().at.push_back(p);
-                     },
-                     nullptr, nullptr});
+  const CaseSchema schema{{{"probe", true,
+                            [](TableReader& t, CaseSpec& spec) {
+                              Eigen::Vector2d p(0, 0);
+                              t.require("position");
+                              t.read("position", p);
+                              if (p.x() < 0 || p.x() > spec.nx - 1) t.fail("position", "is outside the domain");
+                              spec.extensions.get<Probes>().at.push_back(p);
+                            },
+                            nullptr, nullptr}}};
   const std::string base = std::string(kValidCase) + "[[probe]]\nposition = [1, 2]\n[[probe]]\nposition = [3, 4]\n";
-  const CaseSpec spec = parseCaseText(base, "case.toml");
+  try {
+    parseCaseText(base, "case.toml");
+    FAIL() << "a table outside the schema was accepted";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.key(), "probe");
+  }
+  const CaseSpec spec = parseCaseText(base, "case.toml", {}, schema);
   ASSERT_NE(spec.extensions.find<Probes>(), nullptr);
   EXPECT_EQ(spec.extensions.find<Probes>()->at.size(), 2u);
   try {
-    parseCaseText(base + "colour = 1\n", "case.toml");
+    parseCaseText(base + "colour = 1\n", "case.toml", {}, schema);
     FAIL() << "unknown key accepted";
   } catch (const CaseError& e) {
     EXPECT_EQ(e.key(), "probe[1].colour");
     EXPECT_EQ(e.line(), 19);
   }
   try {
-    parseCaseText(base, "case.toml", {"probe[0].position=[99, 0]"});
+    parseCaseText(base, "case.toml", {"probe[0].position=[99, 0]"}, schema);
     FAIL() << "outside position accepted";
   } catch (const CaseError& e) {
     EXPECT_EQ(std::string(e.what()), "--set: probe[0].position = [99, 0]: is outside the domain");
   }
 }
 
-TEST(CaseRegistry, RawTomlParserErrorsAreLocated) {
+TEST(CaseSchema, RawTomlParserErrorsAreLocated) {
   // A parser written against toml++ directly: its std::runtime_error becomes a CaseError
   // at the table's line (line 15 of the case below).
-  registerCaseTable({"legacy", false,
-                     [](TableReader& t, CaseSpec&) {
-                       const toml::table* raw = tomlTable(t);
-                       if (raw && raw->contains("bad")) throw std::runtime_error("key 'bad' is not allowed");
-                     },
-                     nullptr, nullptr});
-  EXPECT_NO_THROW(parseCaseText(std::string(kValidCase) + "[legacy]\nfine = 1\n", "case.toml"));
+  const CaseSchema schema{{{"legacy", false,
+                            [](TableReader& t, CaseSpec&) {
+                              const toml::table* raw = tomlTable(t);
+                              if (raw && raw->contains("bad")) throw std::runtime_error("key 'bad' is not allowed");
+                            },
+                            nullptr, nullptr}}};
+  EXPECT_NO_THROW(parseCaseText(std::string(kValidCase) + "[legacy]\nfine = 1\n", "case.toml", {}, schema));
   try {
-    parseCaseText(std::string(kValidCase) + "[legacy]\nbad = 1\n", "case.toml");
+    parseCaseText(std::string(kValidCase) + "[legacy]\nbad = 1\n", "case.toml", {}, schema);
     FAIL() << "legacy error lost";
   } catch (const CaseError& e) {
     EXPECT_EQ(std::string(e.what()), "case.toml:15: legacy: key 'bad' is not allowed");

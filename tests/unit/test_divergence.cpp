@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "io/units.hpp"
+#include "input/units.hpp"
 #include "sim/simulation.hpp"
 
 namespace fs = std::filesystem;
@@ -96,21 +96,19 @@ TEST(Divergence, NonFiniteValueIsLocated) {
   // A NaN planted at node (5, 7) of a heat-carrying lattice is reported at that node and,
   // since the density is finite there, as a temperature failure.
   using namespace thermosed;
-  CaseSpec spec;
-  spec.name = "nan";
-  spec.nx = 16;
-  spec.ny = 12;
-  spec.fluid.units = UnitSystem::Lattice;
-  spec.fluid.tau = 0.8;
-  spec.heat.enabled = true;
-  spec.heat.tau = 0.8;
-  const LatticeSetup setup = convertUnits(spec);
-  Simulation sim(spec, setup);
-  sim.lattice().initialize([](int x, int y) {
+  SimulationSetup setup;
+  setup.name = "nan";
+  setup.lattice.nx = 16;
+  setup.lattice.ny = 12;
+  setup.lattice.tau_f = 0.8;
+  setup.lattice.thermal = true;
+  setup.lattice.tau_g = 0.8;
+  setup.initial = [](int x, int y) {
     NodeMoments m;
     if (x == 5 && y == 7) m.T = std::nan("");
     return m;
-  });
+  };
+  Simulation sim(setup);
   const HealthReport h = sim.checkHealth(0.3);
   EXPECT_FALSE(h.ok);
   EXPECT_NE(h.message.find("temperature became non-finite at node (5, 7)"), std::string::npos) << h.message;

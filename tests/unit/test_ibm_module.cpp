@@ -8,8 +8,9 @@
 #include <string>
 
 #include "ibm/body_case_table.hpp"
-#include "ibm/immersed_bodies.hpp"
-#include "io/case_file.hpp"
+#include "ibm/ibm_scene.hpp"
+#include "coupling/features.hpp"
+#include "input/case_file.hpp"
 #include "validation/ibm_scenarios.hpp"
 
 using namespace thermosed;
@@ -36,14 +37,6 @@ TEST(IbmModule, HeatBalanceOfDirichletBodyInClosedAdiabaticBox) {
 }
 
 namespace {
-// The order a run uses: forces and sources before the collision, body update after.
-void stepWithBodies(ImmersedBodies& ibm, Lattice& lat, int steps) {
-  for (int s = 0; s < steps; ++s) {
-    ibm.beforeCollision(lat);
-    lat.advance(1);
-    ibm.afterStep(lat);
-  }
-}
 
 // A periodic thermal box, tau_f = tau_g = 0.8.
 LatticeConfig periodicThermalBox(int nx, int ny) {
@@ -68,16 +61,13 @@ BodyDiagnostics periodicFlow(int forcing_iterations, int thermal_iterations, int
   b.forcing_iterations = forcing_iterations;
   b.thermal_iterations = thermal_iterations;
   b.reference_velocity = 0.05;
-  ImmersedBodies ibm({b}, cfg);
-  ibm.requireFields(cfg);
-  auto lat = Lattice::create(cfg);
-  lat->initialize([](int, int) {
+  IbmScene scene = makeIbmScene(cfg, {b}, [](int, int) {
     NodeMoments m;
     m.ux = 0.05;
     return m;
   });
-  stepWithBodies(ibm, *lat, steps);
-  return ibm.bodyDiagnostics(0);
+  scene.step(steps);
+  return scene.bodies->bodyDiagnostics(0);
 }
 }  // namespace
 
@@ -150,11 +140,10 @@ TEST(IbmModule, CompletedMomentsCarryTheHalfForceTheLatticeMomentsMiss) {
   b.temperature = 1.0;
   b.forcing_iterations = b.thermal_iterations = 10;
   b.reference_velocity = 0.032;
-  ImmersedBodies ibm({b}, cfg);
-  ibm.requireFields(cfg);
-  auto lat = Lattice::create(cfg);
-  lat->initialize([](int, int) { return NodeMoments{}; });
-  stepWithBodies(ibm, *lat, 1500);
+  IbmScene scene = makeIbmScene(cfg, {b});
+  scene.step(1500);
+  const ImmersedBodies& ibm = *scene.bodies;
+  Lattice* lat = &scene.lattice();
   MacroFields raw, done;
   lat->computeMoments(raw);
   done = raw;
@@ -202,13 +191,12 @@ TEST(IbmModule, DiagnosticsSnapshotAndSurfaceCsv) {
   b.thermal = ThermalCondition::Neumann;
   b.heat_flux = 0.01;
   b.neumann_scheme = NeumannScheme::LineSource;
-  ImmersedBodies ibm({b}, cfg);
-  ibm.requireFields(cfg);
-  EXPECT_TRUE(cfg.external_force_field);
-  EXPECT_TRUE(cfg.heat_source_field);
-  auto lat = Lattice::create(cfg);
-  lat->initialize([](int, int) { return NodeMoments{}; });
-  stepWithBodies(ibm, *lat, 5);
+  IbmScene scene = makeIbmScene(cfg, {b});
+  EXPECT_TRUE(scene.lattice().config().external_force_field);
+  EXPECT_TRUE(scene.lattice().config().heat_source_field);
+  scene.step(5);
+  const ImmersedBodies& ibm = *scene.bodies;
+  Lattice* lat = &scene.lattice();
   std::map<std::string, double> d;
   ibm.diagnostics(*lat, d);
   for (const char* k : {"disc.fx", "disc.fy", "disc.torque", "disc.heat_rate", "disc.nusselt",
@@ -261,7 +249,7 @@ forcing_iterations = 3
 position = [70, 25]
 diameter = 8
 )",
-                                "test.toml");
+                                "test.toml", {}, caseSchema());
   const BodyList* list = spec.extensions.find<BodyList>();
   ASSERT_NE(list, nullptr);
   ASSERT_EQ(list->bodies.size(), 2u);
@@ -273,19 +261,19 @@ diameter = 8
   EXPECT_DOUBLE_EQ(list->bodies[0].probeOffset(), 4.0);  // 2 x the Peskin half-width
   EXPECT_EQ(list->bodies[1].name, "body1");
   EXPECT_DOUBLE_EQ(list->bodies[1].diameter, 8.0);
-  EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\ndiameter = 12\nradius = 3\n", "t.toml"), CaseError);
+  EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\ndiameter = 12\nradius = 3\n", "t.toml", {}, caseSchema()), CaseError);
   // Resolution-independent forms: centre as a fraction of the domain, diameter = fluid.length_scale.
   CaseSpec frac = parseCaseText(base + "[[body]]\nposition_fraction = [0.25, 0.5]\nheat_flux_dimensionless = 1.0\n"
                                        "thermal = \"neumann\"\n",
-                                "t.toml", {"fluid.length_scale=20"});
+                                "t.toml", {"fluid.length_scale=20"}, caseSchema());
   const BodySpec& fb = frac.extensions.find<BodyList>()->bodies.at(0);
   EXPECT_DOUBLE_EQ(fb.position.x(), 0.25 * 99);
   EXPECT_DOUBLE_EQ(fb.position.y(), 0.5 * 49);
   EXPECT_DOUBLE_EQ(fb.diameter, 20.0);
   ASSERT_TRUE(fb.heat_flux_dimensionless.has_value());
-  EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\n", "t.toml"), CaseError);
+  EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\n", "t.toml", {}, caseSchema()), CaseError);
   EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\ndiameter = 12\nthermal = \"neumann\"\n"
-                                    "probe_offset = 4\n", "t.toml"), CaseError);  // probes leave the body
-  EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\ndiameter = 12\nkernel = \"gauss\"\n", "t.toml"),
+                                    "probe_offset = 4\n", "t.toml", {}, caseSchema()), CaseError);  // probes leave the body
+  EXPECT_THROW(parseCaseText(base + "[[body]]\nposition = [30, 25]\ndiameter = 12\nkernel = \"gauss\"\n", "t.toml", {}, caseSchema()),
                CaseError);
 }

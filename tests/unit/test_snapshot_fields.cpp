@@ -10,7 +10,7 @@
 #include <memory>
 #include <thread>
 
-#include "io/units.hpp"
+#include "input/units.hpp"
 #include "lattice/lattice.hpp"
 #include "sim/simulation.hpp"
 #include "sim/snapshot_buffer.hpp"
@@ -35,17 +35,15 @@ NodeMoments swirl(int x, int y) {
 
 // A lattice-unit thermal case of nx x ny nodes, started from the swirl.
 std::unique_ptr<Simulation> thermalSimulation(const char* name, int nx, int ny, double tau_g) {
-  CaseSpec spec;
-  spec.name = name;
-  spec.nx = nx;
-  spec.ny = ny;
-  spec.fluid.units = UnitSystem::Lattice;
-  spec.fluid.tau = 0.8;
-  spec.heat.enabled = true;
-  spec.heat.tau = tau_g;
-  auto sim = std::make_unique<Simulation>(spec, convertUnits(spec));
-  sim->lattice().initialize(swirl);
-  return sim;
+  SimulationSetup setup;
+  setup.name = name;
+  setup.lattice.nx = nx;
+  setup.lattice.ny = ny;
+  setup.lattice.tau_f = 0.8;
+  setup.lattice.thermal = true;
+  setup.lattice.tau_g = tau_g;
+  setup.initial = swirl;
+  return std::make_unique<Simulation>(setup);
 }
 
 }  // namespace

@@ -22,7 +22,7 @@
 #include <fstream>
 #include <string>
 
-#include "io/vtk_export.hpp"
+#include "output/vtk_export.hpp"
 
 namespace fs = std::filesystem;
 using namespace thermosed;

@@ -1,0 +1,114 @@
+// `thermosed validate`: runs the check groups and prints computed value, reference,
+// source, relative error, tolerance and verdict for each; non-zero exit if any fails.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "util/atomic_file.hpp"
+#include "util/json.hpp"
+#include "validation/check.hpp"
+#ifdef THERMOSED_WITH_RENDER
+#include "render/line_plot.hpp"
+#endif
+
+namespace thermosed {
+
+namespace {
+
+bool selected(const CheckGroup& g, const std::vector<std::string>& names) {
+  if (names.empty()) return true;
+  for (const auto& n : names)
+    if (g.name == n || g.name.rfind(n, 0) == 0) return true;
+  return false;
+}
+
+const char* kindSymbol(CheckResult::Kind k) {
+  switch (k) {
+    case CheckResult::Kind::RelativeError: return "rel";
+    case CheckResult::Kind::Below: return "<=";
+    case CheckResult::Kind::Within: return "+-";
+    case CheckResult::Kind::Report: return "";
+  }
+  return "?";
+}
+
+}  // namespace
+
+int validateCommand(const ValidateOptions& options) {
+  const auto groups = allCheckGroups();
+  if (options.list) {
+    for (const auto& g : groups) std::printf("%-22s %s\n", g.name.c_str(), g.description.c_str());
+    return 0;
+  }
+  for (const auto& n : options.names) {
+    bool known = false;
+    for (const auto& g : groups) known = known || g.name == n || g.name.rfind(n, 0) == 0;
+    if (!known) {
+      std::cerr << "validate: unknown check '" << n << "' (see `thermosed validate --list`)\n";
+      return 2;
+    }
+  }
+  std::filesystem::create_directories(options.out_dir);
+  ValidationContext ctx{options.out_dir, false, {}};
+#ifdef THERMOSED_WITH_RENDER
+  ctx.plot = writeLinePlot;
+#endif
+  Json report = Json::array();
+  int failed = 0, total = 0, reported = 0, disputed = 0;
+  for (const auto& g : groups) {
+    if (!selected(g, options.names)) continue;
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!options.json) std::fprintf(stderr, "running %s ...\n", g.name.c_str());
+    const auto results = g.run(ctx);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!options.json) {
+      std::printf("\n== %s (%.1f s): %s\n", g.name.c_str(), secs, g.description.c_str());
+      std::printf("%-52s %13s %13s %10s %12s  %s\n", "check", "value", "reference", "rel.err", "tolerance", "result");
+    }
+    for (const auto& r : results) {
+      ++total;
+      const bool ok = r.passed();
+      const bool report_only = r.kind == CheckResult::Kind::Report;
+      if (!ok) ++failed;
+      if (!ok && r.disputed) ++disputed;
+      if (ok && report_only) ++reported;
+      {
+        Json o = Json::object();
+        o["name"] = r.name;
+        o["group"] = g.name;
+        o["value"] = r.value;
+        o["reference"] = r.reference;
+        o["rel_error"] = r.relError();
+        o["tolerance"] = r.tolerance;
+        o["kind"] = kindSymbol(r.kind);
+        o["passed"] = ok;
+        o["report_only"] = report_only;
+        o["disputed"] = r.disputed;
+        o["source"] = r.source;
+        o["note"] = r.note;
+        report.push_back(o);
+      }
+      if (!options.json && report_only) {
+        std::printf("%-52s %13.6g %13s %10s %2s %9s  %s\n", r.name.c_str(), r.value, "-", "-", "", "-",
+                    ok ? "report" : "FAIL (not finite)");
+        std::printf("    source: %s%s%s\n", r.source.c_str(), r.note.empty() ? "" : "; ", r.note.c_str());
+      } else if (!options.json) {
+        std::printf("%-52s %13.6g %13.6g %10.3g %2s %9.3g  %s%s\n", r.name.c_str(), r.value, r.reference, r.relError(),
+                    kindSymbol(r.kind), r.tolerance, ok ? "pass" : "FAIL", r.disputed ? " (disputed reference)" : "");
+        std::printf("    source: %s%s%s\n", r.source.c_str(), r.note.empty() ? "" : "; ", r.note.c_str());
+      }
+    }
+  }
+  if (options.json) {
+    std::cout << report.dump() << "\n";
+  } else {
+    std::printf("\n%d passed, %d failed (%d of them against a disputed reference), %d reported without a reference\n",
+                total - failed - reported, failed, disputed, reported);
+  }
+  writeFileAtomically(std::filesystem::path(options.out_dir) / "validation.json", report.dump());
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace thermosed

@@ -1,0 +1,39 @@
+// `thermosed bench lbm|render|ibm`: the project's benchmarks, each reporting ratios
+// against a reference measured in the same run (roofline, or the same step without
+// the feature), because the machines are shared and noisy.
+#include <iostream>
+
+#include "bench/bench_command.hpp"
+#include "bench/ibm_bench.hpp"
+#include "bench/bench_lbm.hpp"
+#ifdef THERMOSED_WITH_RENDER
+#include "bench/bench_slowdown.hpp"
+#include "bench/render_bench.hpp"
+#endif
+
+namespace thermosed {
+
+int benchCommand(const BenchOptions& options) {
+  if (options.what == "lbm") return benchLbm(options);
+  if (options.what == "ibm") return ibm::benchIbm(options.json, options.seconds);
+#ifdef THERMOSED_WITH_RENDER
+  if (options.what == "render") return benchRender(options.json);
+  if (options.what == "slowdown") {
+    SlowdownOptions s;
+    s.case_path = options.case_path;
+    if (options.nx > 0) s.nx = options.nx, s.ny = options.ny;
+    s.every = options.every;
+    s.team_toggle_steps = options.team_toggle;
+    s.json = options.json;
+    return benchSlowdown(s);
+  }
+#endif
+  std::cerr << "bench: unknown benchmark '" << options.what << "' (known: lbm, ibm"
+#ifdef THERMOSED_WITH_RENDER
+            << ", render, slowdown"
+#endif
+            << ")\n";
+  return 2;
+}
+
+}  // namespace thermosed

@@ -1,0 +1,21 @@
+#pragma once
+// `thermosed bench WHAT`: the project's benchmarks, one harness per thing measured, each
+// reporting ratios against a reference measured in the same run (memory roofline, or the
+// same step without the feature), because the machines are shared and noisy.
+#include <string>
+
+namespace thermosed {
+
+struct BenchOptions {
+  std::string what = "lbm";
+  bool json = false;
+  int nx = 0, ny = 0;  // 0: default sizes
+  double seconds = 1.0;
+  std::string case_path = "cases/natural-convection-cavity.toml";  // slowdown: the run to measure
+  int every = 50;                                                  // slowdown: steps between frames
+  int team_toggle = 0;  // slowdown: > 0 measures the OpenMP team change alone (SlowdownOptions)
+};
+
+int benchCommand(const BenchOptions& options);
+
+}  // namespace thermosed

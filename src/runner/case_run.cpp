@@ -1,0 +1,254 @@
+#include "runner/case_run.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+#include "coupling/features.hpp"
+#include "coupling/simulation_from_case.hpp"
+#include "input/case_file.hpp"
+#include "output/diagnostics_log.hpp"
+#include "output/vtk_export.hpp"
+#include "runner/progress.hpp"
+#include "runner/run_summary.hpp"
+#include "util/atomic_file.hpp"
+#include "util/core_share.hpp"
+#ifdef THERMOSED_WITH_RENDER
+#include "render/render_service.hpp"
+#endif
+
+namespace thermosed {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void onInterrupt(int) { g_interrupted = 1; }
+
+}  // namespace
+
+struct CaseRun::Impl {
+  CaseSpec spec;
+  LatticeSetup setup;
+  OutputOptions options;
+  fs::path out_dir;
+  long total_steps = 0;
+  int frame_every = 0;  // 0: no pictures
+  CoreShare cores;      // the picture threads borrow a core from the simulation while they work
+#ifdef THERMOSED_WITH_RENDER
+  std::unique_ptr<RenderService> render;
+#endif
+  std::unique_ptr<Simulation> sim;
+  std::unique_ptr<Run> run;
+  std::unique_ptr<VtkSeriesWriter> fields;
+  std::unique_ptr<DiagnosticsLog> log;
+  std::unique_ptr<Progress> progress;
+  SnapshotRequest field_request, render_request;
+
+  std::map<std::string, double> last_good_diagnostics;
+  long last_checked = -1, last_field_step = -1;
+  std::string diverged_message;
+
+  Impl(const CaseSpec& s, const LatticeSetup& u, const OutputOptions& o) : spec(s), setup(u), options(o) {
+    total_steps = options.steps.value_or(setup.steps);
+    out_dir = options.out_dir.empty() ? fs::path("out") / spec.name : fs::path(options.out_dir);
+    const bool pictures = !options.frames_dir.empty() || !options.movie_path.empty();
+    // The renderer is set up first: a movie without ffmpeg, or no OpenGL context, fails
+    // before anything is written.
+#ifdef THERMOSED_WITH_RENDER
+    if (pictures) {
+      frame_every = std::max(1, options.frame_every.value_or(spec.render.every));
+      render = std::make_unique<RenderService>(spec.render, options.frames_dir, options.movie_path,
+                                               options.width.value_or(0), options.height.value_or(0),
+                                               options.every_frame, &cores);
+      render_request = render->request();
+    }
+#else
+    if (pictures) throw std::runtime_error("this build has no renderer (configured with THERMOSED_WITH_RENDER=OFF)");
+#endif
+    sim = buildSimulation(spec, setup);
+    fs::create_directories(out_dir);
+    fields = std::make_unique<VtkSeriesWriter>(out_dir, VtkExportOptions::fromOutputSpec(spec.output, spec.name));
+    field_request = fields->request();
+    log = std::make_unique<DiagnosticsLog>(out_dir / "diagnostics.csv");
+    run = std::make_unique<Run>(*sim);
+    addSteps();
+  }
+
+  bool outputDue(long n) const { return spec.output.every > 0 && n % spec.output.every == 0; }
+  bool diagnosticsDue(long n) const { return spec.output.diagnostics_every > 0 && n % spec.output.diagnostics_every == 0; }
+
+  // The health scan runs at its own period and before anything is written, so that no
+  // file ever holds a diverged state.
+  StepOutcome checkHealth() {
+    const long n = sim->stepsDone();
+    if (last_checked == n) return {};
+    last_checked = n;
+    const HealthReport h = sim->checkHealth(spec.run.max_mach);
+    if (h.ok) return {};
+    diverged_message = h.message;
+    return StepOutcome::stopWith("diverged", h.message);
+  }
+
+  void writeFields(const Snapshot& snap) {
+    PhaseTimes::Scope t(&run->times(), "output");
+    fields->write(snap);
+    last_field_step = snap.step;
+  }
+
+  // Fields and frames due at the same step share one snapshot.
+  void writeOutputs(bool fields_due, bool frame_due) {
+    SnapshotRequest request;
+    if (fields_due) request.merge(field_request);
+    if (frame_due) request.merge(render_request);
+    std::shared_ptr<const Snapshot> snap;
+    {
+      PhaseTimes::Scope t(&run->times(), "snapshot");
+      snap = sim->snapshot(request);
+    }
+    if (fields_due) writeFields(*snap);
+#ifdef THERMOSED_WITH_RENDER
+    if (frame_due && render) {
+      PhaseTimes::Scope t(&run->times(), "render_handoff");
+      render->publish(std::move(snap));
+    }
+#endif
+  }
+
+  void addSteps() {
+    const int check_every = std::max(1, spec.run.check_every);
+    // Every step, so that it also runs before each write; cheap when nothing is due.
+    run->addStep("health", 1, [this, check_every](Run&) {
+      const long n = sim->stepsDone();
+      const bool frame_due = frame_every > 0 && n % frame_every == 0;
+      if (n % check_every != 0 && !outputDue(n) && !diagnosticsDue(n) && !frame_due) return StepOutcome{};
+      return checkHealth();
+    });
+    if (spec.output.diagnostics_every > 0)
+      run->addStep("diagnostics", spec.output.diagnostics_every, [this](Run&) {
+        last_good_diagnostics = sim->diagnostics();
+        log->add(sim->stepsDone(), sim->time(), last_good_diagnostics);
+        return StepOutcome{};
+      });
+    run->addStep(
+        "output_schedule", 1,
+        [this](Run&) {
+          const long n = sim->stepsDone();
+          const bool fields_due = outputDue(n), frame_due = frame_every > 0 && n % frame_every == 0;
+          if (fields_due || frame_due) writeOutputs(fields_due, frame_due);
+          return StepOutcome{};
+        },
+        /*timed=*/false);  // times its snapshot, file and handoff parts itself
+    if (spec.run.steady_tolerance > 0.0)
+      run->addStep("steady_state", check_every, [this](Run&) {
+        if (sim->relativeChangeSinceLastCall() < spec.run.steady_tolerance) return StepOutcome::stopWith("steady");
+        return StepOutcome{};
+      });
+    run->addStep("progress", 1, [this](Run&) {
+      cores.applyToSimulationThread();  // the next step runs on what the picture threads leave
+      progress->update(sim->stepsDone());
+      if (g_interrupted) return StepOutcome::stopWith("interrupted");
+      return StepOutcome{};
+    });
+  }
+
+  int execute() {
+    g_interrupted = 0;
+    auto previous_handler = std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+
+    last_good_diagnostics = sim->diagnostics();
+    log->add(0, 0.0, last_good_diagnostics);
+    if (spec.output.every > 0 || frame_every > 0) writeOutputs(spec.output.every > 0, frame_every > 0);
+    const long nodes = static_cast<long>(setup.lattice.nx) * setup.lattice.ny;
+    progress = std::make_unique<Progress>(total_steps, nodes, options.quiet);
+    cores.applyToSimulationThread();
+    RunResult result = run->advanceTo(total_steps);
+    progress->finish();
+    const bool diverged = result.status == "diverged";
+#ifdef THERMOSED_WITH_RENDER
+    if (render) {
+      // The last healthy state is drawn too, so the movie ends where the run did.
+      if (!diverged && sim->stepsDone() % frame_every != 0) writeOutputs(false, true);
+      render->finish();
+    }
+#endif
+    cores.applyToSimulationThread();  // no leases left: the final output gets every thread
+    std::signal(SIGINT, previous_handler);
+    std::signal(SIGTERM, SIG_DFL);
+
+    if (!diverged && !checkHealth().stop) {
+      last_good_diagnostics = sim->diagnostics();
+      if (log->lastStep() != sim->stepsDone()) log->add(sim->stepsDone(), sim->time(), last_good_diagnostics);
+      // The final state is always written, whatever the schedule.
+      if (last_field_step != sim->stepsDone()) {
+        std::shared_ptr<const Snapshot> snap = sim->snapshot(field_request);
+        writeFields(*snap);
+      }
+      for (const auto& m : sim->modules()) m->writeFinalOutputs(sim->lattice(), out_dir.string());
+    } else if (!diverged) {
+      result.status = "diverged";
+      result.message = diverged_message;
+    }
+
+    RunSummary summary;
+    summary.case_json = caseToJson(spec, caseSchema());
+    summary.result = result;
+    summary.setup = &setup;
+    summary.nodes = nodes;
+    summary.times = &run->times();
+    summary.diagnostics = &last_good_diagnostics;
+#ifdef THERMOSED_WITH_RENDER
+    if (render) summary.render = render->stats();
+#endif
+    writeFileAtomically(out_dir / "summary.json", summary.toJson().dump() + "\n");
+    if (options.profile) std::fputs(summary.profileTable().c_str(), stderr);
+#ifdef THERMOSED_WITH_RENDER
+    if (summary.render) {
+      const RenderStats& rs = *summary.render;
+      std::fprintf(stderr,
+                   "frames: %ld rendered, %ld dropped, %ld written; %.1f ms per frame to draw (%.1f of it building "
+                   "the scene), %.1f ms to encode (%s)\n",
+                   rs.rendered, rs.dropped, rs.written, rs.mean_ms_per_frame, rs.mean_update_ms, rs.mean_encode_ms,
+                   rs.gl.c_str());
+      if (!rs.error.empty()) std::fprintf(stderr, "thermosed: render error: %s\n", rs.error.c_str());
+    }
+#endif
+    if (result.status == "diverged") {
+      std::cerr << "thermosed: run stopped: " << result.message << "\n";
+      if (last_field_step >= 0)
+        std::cerr << "thermosed: " << out_dir.string() << " keeps the last good fields (step " << last_field_step
+                  << ") and diagnostics up to step " << log->lastStep() << "\n";
+      else
+        std::cerr << "thermosed: no fields were due before the failure (output.every = " << spec.output.every
+                  << "); " << (out_dir / "diagnostics.csv").string() << " holds the diagnostics up to step "
+                  << log->lastStep() << "\n";
+      return 3;
+    }
+    std::fprintf(stderr, "%s after %ld steps in %.1f s (%.1f MLUPS); output in %s\n", result.status.c_str(),
+                 sim->stepsDone(), result.wall_s, summary.mlups(), out_dir.string().c_str());
+    return result.status == "interrupted" ? 130 : 0;
+  }
+};
+
+CaseRun::CaseRun(const CaseSpec& spec, const LatticeSetup& setup, const OutputOptions& options)
+    : impl_(std::make_unique<Impl>(spec, setup, options)) {}
+CaseRun::~CaseRun() = default;
+
+int CaseRun::execute() { return impl_->execute(); }
+Run& CaseRun::run() { return *impl_->run; }
+Simulation& CaseRun::simulation() { return *impl_->sim; }
+int CaseRun::frameEvery() const { return impl_->frame_every; }
+CoreShare& CaseRun::cores() { return impl_->cores; }
+RenderService* CaseRun::renderer() {
+#ifdef THERMOSED_WITH_RENDER
+  return impl_->render.get();
+#else
+  return nullptr;
+#endif
+}
+
+}  // namespace thermosed

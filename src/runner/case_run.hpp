@@ -1,0 +1,58 @@
+#pragma once
+// A case file's run: the Simulation its features build, the Run of named steps around it
+// (health, diagnostics, fields, frames, steady state, progress), its writers and, when
+// asked, its renderer. `thermosed run` executes one; `bench slowdown` and the window drive
+// the same object. Every file is complete at every moment (temporary name, renamed).
+#include <csignal>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "input/case_spec.hpp"
+#include "input/units.hpp"
+#include "sim/run.hpp"
+#include "sim/simulation.hpp"
+
+namespace thermosed {
+
+class CoreShare;
+class RenderService;
+
+struct OutputOptions {
+  std::string out_dir;               // --out (default: out/<case name>)
+  std::optional<long> steps;         // --steps
+  std::string frames_dir;            // --frames DIR
+  std::string movie_path;            // --movie FILE.mp4
+  std::optional<int> width, height;  // --size WxH
+  std::optional<int> frame_every;    // --every N
+  bool every_frame = false;          // movies: the simulation waits for the renderer
+  bool quiet = false;                // --quiet: no progress output
+  bool profile = false;              // --profile: print the time per step at the end
+};
+
+class CaseRun {
+ public:
+  // Builds everything; throws CaseError or std::runtime_error before any file is written
+  // when the case cannot run (no ffmpeg for a movie, no OpenGL context, ...).
+  CaseRun(const CaseSpec& spec, const LatticeSetup& setup, const OutputOptions& options);
+  ~CaseRun();
+
+  // Runs to the end and writes the final output and summary.json. Returns the exit
+  // status: 0 done (or steady), 3 diverged (last good output kept), 130 interrupted.
+  int execute();
+
+  Run& run();
+  Simulation& simulation();
+  // Steps between frames (0: no renderer).
+  int frameEvery() const;
+  // The core the picture threads borrow from the simulation, and the renderer (nullptr
+  // without frames or movie): for benchmarks that time the run's parts.
+  CoreShare& cores();
+  RenderService* renderer();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace thermosed

@@ -1,0 +1,87 @@
+#include "runner/run_summary.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace thermosed {
+
+double RunSummary::mlups() const {
+  return result.wall_s > 0 ? static_cast<double>(nodes) * result.steps / result.wall_s / 1e6 : 0.0;
+}
+
+Json RunSummary::timingsJson() const {
+  Json t = Json::object();
+  if (!times) return t;
+  const double wall = result.wall_s;
+  auto entry = [&](double seconds) {
+    Json e = Json::object();
+    e["seconds"] = seconds;
+    e["share"] = wall > 0 ? seconds / wall : 0.0;
+    return e;
+  };
+  for (const auto& e : times->entries()) t[e.name] = entry(e.seconds);
+  // What no step timed: the loop itself, clock reads, parameter changes.
+  t["other"] = entry(std::max(0.0, wall - times->total()));
+  return t;
+}
+
+Json RunSummary::toJson() const {
+  Json summary = Json::object();
+  summary["case"] = case_json;
+  Json run = Json::object();
+  run["status"] = result.status;
+  if (!result.message.empty()) run["message"] = result.message;
+  run["steps"] = result.steps;
+  run["wall_time_s"] = result.wall_s;
+  run["mlups"] = mlups();
+  if (setup) {
+    run["time"] = static_cast<double>(result.steps) * setup->dt;
+    run["nx"] = setup->lattice.nx;
+    run["ny"] = setup->lattice.ny;
+    run["tau_f"] = setup->lattice.tau_f;
+    if (setup->lattice.thermal) run["tau_g"] = setup->lattice.tau_g;
+    run["mach"] = setup->mach;
+    run["dx"] = setup->dx;
+    run["dt"] = setup->dt;
+  }
+#ifdef THERMOSED_WITH_RENDER
+  if (render) {
+    Json r = Json::object();
+    r["frames_rendered"] = render->rendered;
+    r["frames_dropped"] = render->dropped;
+    r["frames_written"] = render->written;
+    r["mean_ms_per_frame"] = render->mean_ms_per_frame;
+    r["gl"] = render->gl;
+    if (!render->error.empty()) r["error"] = render->error;
+    run["render"] = r;
+  }
+#endif
+  summary["run"] = run;
+  summary["timings"] = timingsJson();
+  Json d = Json::object();
+  if (diagnostics)
+    for (const auto& [k, v] : *diagnostics) d[k] = v;
+  summary["diagnostics"] = d;
+  return summary;
+}
+
+std::string RunSummary::profileTable() const {
+  std::string out = "time per step (wall " + std::to_string(result.wall_s) + " s, " + std::to_string(result.steps) +
+                    " steps):\n";
+  char line[160];
+  std::snprintf(line, sizeof line, "  %-20s %10s %8s %12s\n", "step", "seconds", "share", "ms per step");
+  out += line;
+  auto row = [&](const std::string& name, double s) {
+    std::snprintf(line, sizeof line, "  %-20s %10.3f %7.1f%% %12.4f\n", name.c_str(), s,
+                  result.wall_s > 0 ? 100.0 * s / result.wall_s : 0.0,
+                  result.steps > 0 ? 1e3 * s / static_cast<double>(result.steps) : 0.0);
+    out += line;
+  };
+  if (times) {
+    for (const auto& e : times->entries()) row(e.name, e.seconds);
+    row("other", std::max(0.0, result.wall_s - times->total()));
+  }
+  return out;
+}
+
+}  // namespace thermosed
