@@ -17,6 +17,9 @@
 
 namespace thermosed {
 
+class ByteReader;
+class ByteWriter;
+
 class Lattice {
  public:
   using InitialState = std::function<NodeMoments(int x, int y)>;
@@ -70,6 +73,16 @@ class Lattice {
   double bytesPerNodeUpdate() const;
   // Scans the populations; returns false and fills `where` if any value is not finite.
   virtual bool findNonFinite(int& x, int& y) const = 0;
+
+  // Everything the next steps depend on (step count and AA parity, populations, the
+  // force/heat-source fields and their row window), preceded by the configuration, so
+  // that a lattice created from the same configuration continues bit-identically after
+  // loadState (lattice_state.cpp has the layout). loadState throws std::runtime_error,
+  // naming the item and both values, if the stream's configuration differs from this
+  // lattice's (live parameter changes included), and leaves the lattice unchanged on
+  // any error.
+  virtual void saveState(ByteWriter& out) const = 0;
+  virtual void loadState(ByteReader& in) = 0;
 
  protected:
   explicit Lattice(const LatticeConfig& config);

@@ -19,6 +19,8 @@ class LatticeImpl final : public Lattice {
   NodeMoments momentsAt(int x, int y) const override;
   void gatherMoments(const std::size_t* nodes, std::size_t count, NodeMoments* out) const override;
   bool findNonFinite(int& x, int& y) const override;
+  void saveState(ByteWriter& out) const override;
+  void loadState(ByteReader& in) override;
 
  private:
   kernel::Params kernelParams() const;
