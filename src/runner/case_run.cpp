@@ -1,6 +1,7 @@
 #include "runner/case_run.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -160,6 +161,9 @@ struct CaseRun::Impl {
     auto previous_handler = std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
 
+    // The wall time runs from the first output to the last, so that the time split
+    // accounts for every second of the run.
+    const auto t0 = std::chrono::steady_clock::now();
     last_good_diagnostics = sim->diagnostics();
     log->add(0, 0.0, last_good_diagnostics);
     if (spec.output.every > 0 || frame_every > 0) writeOutputs(spec.output.every > 0, frame_every > 0);
@@ -194,6 +198,7 @@ struct CaseRun::Impl {
       result.message = diverged_message;
     }
 
+    result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     RunSummary summary;
     summary.case_json = caseToJson(spec, caseSchema());
     summary.result = result;

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -302,6 +303,30 @@ TEST(CaseSet, OverrideThroughTheProgram) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string summary = readFile(dir.path() / "o" / "summary.json");
   EXPECT_NE(summary.find("\"nx\": 12"), std::string::npos) << summary;
+}
+
+TEST(RunProfile, SummaryHoldsTheTimeSplitOfTheNamedSteps) {
+  // summary.json's "timings": seconds and share of the wall time per named step, the rest
+  // under "other". Each second is counted once, so the shares add up to 1.
+  TempDir dir;
+  const fs::path file = dir.write("case.toml", kValidCase);
+  const Result r = runThermosed(dir, file, {"--steps", "400", "--quiet", "--profile", "--set", "output.every=100"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("time per step"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("lattice"), std::string::npos) << r.err;
+  const std::string summary = readFile(dir.path() / "o" / "summary.json");
+  const auto at = summary.find("\"timings\"");
+  ASSERT_NE(at, std::string::npos) << summary;
+  const std::string timings = summary.substr(at, summary.find('}', summary.find("\"other\"", at)) - at);
+  for (const char* step : {"\"lattice\"", "\"health\"", "\"diagnostics\"", "\"snapshot\"", "\"output\"", "\"other\""})
+    EXPECT_NE(timings.find(step), std::string::npos) << step << " missing in " << timings;
+  const std::regex share("\"share\": ([0-9.eE+-]+)");
+  double sum = 0.0;
+  int n = 0;
+  for (auto it = std::sregex_iterator(timings.begin(), timings.end(), share); it != std::sregex_iterator(); ++it, ++n)
+    sum += std::stod((*it)[1]);
+  EXPECT_GE(n, 6);
+  EXPECT_NEAR(sum, 1.0, 1e-6) << timings;
 }
 
 TEST(UnitConversion, PhysicalUnitsWorkedExample) {
