@@ -16,7 +16,6 @@
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
-#include "render/zero_run_deflate.hpp"
 
 extern char** environ;
 
@@ -59,10 +58,7 @@ std::string encodePng(const std::uint8_t* rgb, int width, int height, int level,
       for (size_t i = 0; i < stride; ++i) row[1 + i] = static_cast<std::uint8_t>(cur[i] - prev[i]);
     }
   }
-  if (deflater == PngDeflater::ZeroRun) {
-    packed.clear();
-    zeroRunDeflate(filtered.data(), filtered.size(), packed);
-  } else if (deflater == PngDeflater::Libdeflate) {
+  if (deflater == PngDeflater::Libdeflate) {
     struct Compressor {
       libdeflate_compressor* c = nullptr;
       int level = 0;

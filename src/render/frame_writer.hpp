@@ -30,13 +30,13 @@ struct RgbFrame {
   long index = 0;  // frame number, used in the PNG name
 };
 
-// Which deflate implementation packs a PNG. zlib stays as the reference the benchmark
-// measures the others against; ZeroRun (zero_run_deflate.hpp) ignores `level`.
-enum class PngDeflater { Libdeflate, Zlib, ZeroRun };
+// Which deflate implementation packs a PNG. zlib stays as the reference the microbenchmark
+// measures libdeflate against.
+enum class PngDeflater { Libdeflate, Zlib };
 
 // A complete PNG file (8-bit RGB) in memory; `level` as the deflater counts it (libdeflate
-// 1-12, zlib 1-9; ZeroRun has none). Line plots use the default, libdeflate level 2; frames
-// use ZeroRun (FrameWriter::Options).
+// 1-12, zlib 1-9). Line plots use the default, libdeflate level 2; frames use level 1
+// (FrameWriter::Options).
 std::string encodePng(const std::uint8_t* rgb, int width, int height, int level = 2,
                       PngDeflater deflater = PngDeflater::Libdeflate);
 
@@ -50,10 +50,10 @@ class FrameWriter {
     std::string movie_path;  // empty: no movie
     int width = 1280, height = 720;
     double fps = 30.0;
-    // Frames: zero-run deflate, about half libdeflate level 2's time for files some 15%
-    // larger (bench render prints both); png_level applies to the other deflaters.
-    PngDeflater deflater = PngDeflater::ZeroRun;
-    int png_level = 2;
+    // Frames: libdeflate's fastest level. Level 2 packs frames only a few per cent smaller
+    // and is never faster (bench render prints both).
+    PngDeflater deflater = PngDeflater::Libdeflate;
+    int png_level = 1;
     CoreShare* cores = nullptr;  // leased from push() until the queue is written (may be null)
     std::size_t queue = 3;  // frames waiting to be written before push() blocks
   };

@@ -49,19 +49,21 @@ int benchRender(bool json) {
       if (std::chrono::duration<double>(t3 - begin).count() > kSeconds && frame_ms.size() >= 10) break;
     }
     // PNG compression runs on the writer thread, beside rendering: reported, not in fps.
-    // Each deflater packs the last frame 7 times, alternating; the best time of each counts.
-    auto best_encode = [&](PngDeflater d, std::string& png) {
+    // The frames' setting and libdeflate level 2 (the next one up) each pack the last frame
+    // 7 times; the best time of each counts.
+    const FrameWriter::Options frames;
+    auto best_encode = [&](int level, std::string& png) {
       double best = 1e30;
       for (int k = 0; k < 7; ++k) {
         const auto p0 = clock::now();
-        png = encodePng(rgb.data(), kWidth, kHeight, 2, d);
+        png = encodePng(rgb.data(), kWidth, kHeight, level, frames.deflater);
         best = std::min(best, std::chrono::duration<double, std::milli>(clock::now() - p0).count());
       }
       return best;
     };
-    std::string png, png_libdeflate;
-    const double libdeflate_ms = best_encode(PngDeflater::Libdeflate, png_libdeflate);
-    const double png_ms = best_encode(PngDeflater::ZeroRun, png);
+    std::string png, png_level2;
+    const double level2_ms = best_encode(2, png_level2);
+    const double png_ms = best_encode(frames.png_level, png);
 
     auto mean = [](const std::vector<double>& v) {
       double s = 0;
@@ -78,9 +80,10 @@ int benchRender(bool json) {
           "{\"bench\":\"render\",\"width\":%d,\"height\":%d,\"field\":[%d,%d],\"particles\":%d,"
           "\"trajectory_points\":%d,\"frames\":%zu,\"fps\":%.2f,\"ms_per_frame\":%.2f,\"median_ms\":%.2f,"
           "\"update_ms\":%.2f,\"draw_ms\":%.2f,\"readback_ms\":%.2f,\"png_ms\":%.2f,\"png_bytes\":%zu,"
-          "\"png_libdeflate_ms\":%.2f,\"png_libdeflate_bytes\":%zu,\"gl\":\"%s\"}\n",
+          "\"png_level\":%d,\"png_level2_ms\":%.2f,\"png_level2_bytes\":%zu,\"gl\":\"%s\"}\n",
           kWidth, kHeight, kNodes, kNodes, kParticles, kTrail, frame_ms.size(), fps, ms, median(frame_ms),
-          mean(update_ms), mean(draw_ms), mean(read_ms), png_ms, png.size(), libdeflate_ms, png_libdeflate.size(),
+          mean(update_ms), mean(draw_ms), mean(read_ms), png_ms, png.size(), frames.png_level, level2_ms,
+          png_level2.size(),
           context.glDescription());
     } else {
       std::printf("render benchmark: %dx%d, %dx%d temperature field, %d discs, %d-point trajectories\n", kWidth,
@@ -92,10 +95,10 @@ int benchRender(bool json) {
       std::printf("    scene update    %.1f ms (CPU: arrays, colours)\n", mean(update_ms));
       std::printf("    draw            %.1f ms (llvmpipe)\n", mean(draw_ms));
       std::printf("    read-back       %.1f ms\n", mean(read_ms));
-      std::printf("  PNG encode        %.1f ms, %zu kB (zero-run deflate; writer thread, not in fps)\n", png_ms,
-                  png.size() / 1024);
-      std::printf("    libdeflate 2    %.1f ms, %zu kB (time ratio %.2f)\n", libdeflate_ms, png_libdeflate.size() / 1024,
-                  png_ms / libdeflate_ms);
+      std::printf("  PNG encode        %.1f ms, %zu kB (libdeflate level %d; writer thread, not in fps)\n", png_ms,
+                  png.size() / 1024, frames.png_level);
+      std::printf("    level 2         %.1f ms, %zu kB (time ratio %.2f)\n", level2_ms, png_level2.size() / 1024,
+                  png_ms / level2_ms);
     }
     return 0;
   } catch (const std::exception& e) {

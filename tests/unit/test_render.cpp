@@ -1,5 +1,5 @@
 // Headless rendering through OSMesa: known scenes drawn and checked pixel by pixel, the
-// render service end to end (PNG files, movie), and the PNG encoder. No DISPLAY needed.
+// render service end to end (PNG files, movie), and the frame writer. No DISPLAY needed.
 #ifdef THERMOSED_WITH_RENDER
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -14,11 +14,13 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "render/colormap.hpp"
 #include "render/frame_writer.hpp"
@@ -81,6 +83,43 @@ fs::path freshFolder(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("thermosed_render_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
+}
+
+// What ffprobe reports of a movie's first video stream, decoding it to count frames.
+struct VideoInfo {
+  int width = -1, height = -1;
+  long frames = -1;
+};
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+VideoInfo probeVideo(const fs::path& movie) {
+  VideoInfo info;
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                          "stream=width,height,nb_read_frames -of default=noprint_wrappers=1 " +
+                          quoted(movie);
+  FILE* out = ::popen(cmd.c_str(), "r");
+  if (!out) return info;
+  char line[256];
+  while (std::fgets(line, sizeof line, out)) {
+    std::sscanf(line, "width=%d", &info.width);
+    std::sscanf(line, "height=%d", &info.height);
+    std::sscanf(line, "nb_read_frames=%ld", &info.frames);
+  }
+  ::pclose(out);
+  return info;
+}
+
+// Every frame of a movie decoded back to packed RGB8, `bytes` per frame.
+std::vector<std::vector<std::uint8_t>> decodeVideo(const fs::path& movie, std::size_t bytes) {
+  std::vector<std::vector<std::uint8_t>> frames;
+  const std::string cmd = "ffmpeg -v error -nostdin -i " + quoted(movie) + " -f rawvideo -pix_fmt rgb24 -";
+  FILE* out = ::popen(cmd.c_str(), "r");
+  if (!out) return frames;
+  std::vector<std::uint8_t> f(bytes);
+  while (std::fread(f.data(), 1, bytes, out) == bytes) frames.push_back(f);
+  ::pclose(out);
+  return frames;
 }
 
 // Hands `count` copies of the known scene to the service, steps 0 .. count - 1.
@@ -374,20 +413,32 @@ TEST(ScenePipeline, RequestAsksOnlyForWhatIsShown) {
   EXPECT_THROW(o.validate(), std::invalid_argument);
 }
 
-TEST(FrameWriter, PngRoundTripThroughVtkReader) {
+TEST(FrameWriter, WrittenFrameDecodesToItsPixels) {
+  // Through the writer with its default options, so the frames' own deflate setting is
+  // the one checked. Gradients make literals, the flat band long matches.
   const int w = 37, h = 21;  // odd sizes: no row padding surprises
   std::vector<std::uint8_t> rgb(w * h * 3);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       auto* p = &rgb[3 * (y * w + x)];
-      p[0] = static_cast<std::uint8_t>(7 * x);
-      p[1] = static_cast<std::uint8_t>(11 * y);
-      p[2] = static_cast<std::uint8_t>(x * y);
+      const bool flat = y >= 8 && y < 14;
+      p[0] = static_cast<std::uint8_t>(flat ? 90 : 7 * x);
+      p[1] = static_cast<std::uint8_t>(flat ? 90 : 11 * y);
+      p[2] = static_cast<std::uint8_t>(flat ? 200 : x * y);
     }
   const auto dir = freshFolder("png");
-  fs::create_directories(dir);
-  const auto path = dir / "f.png";
-  std::ofstream(path, std::ios::binary) << encodePng(rgb.data(), w, h);
+  FrameWriter::Options o;
+  o.frames_dir = dir.string();
+  o.width = w;
+  o.height = h;
+  {
+    FrameWriter writer(o);
+    writer.push(RgbFrame{rgb, w, h, 5});
+    writer.finish();
+    EXPECT_EQ(writer.stats().pngs, 1);
+    EXPECT_TRUE(writer.stats().error.empty()) << writer.stats().error;
+  }
+  const auto path = dir / "frame_000005.png";
   vtkNew<vtkPNGReader> reader;
   ASSERT_TRUE(reader->CanReadFile(path.c_str()));
   reader->SetFileName(path.c_str());
@@ -404,6 +455,84 @@ TEST(FrameWriter, PngRoundTripThroughVtkReader) {
     for (int x = 0; x < w; ++x)
       for (int c = 0; c < 3; ++c)  // VTK images start at the bottom row
         ASSERT_EQ(data->GetValue(3 * ((h - 1 - y) * w + x) + c), rgb[3 * (y * w + x) + c]) << x << "," << y;
+  fs::remove_all(dir);
+}
+
+TEST(FrameWriter, MovieIsEncodedFromRawFramesWithoutPngs) {
+  if (!findOnPath("ffmpeg") || !findOnPath("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH";
+  // Odd size: ffmpeg pads it to even for yuv420p. Each frame has its own green level, so
+  // order and count show in the decoded movie as well as in ffprobe's figures.
+  const int w = 65, h = 49, n = 6;
+  const auto dir = freshFolder("rawmovie");
+  const auto movie = dir / "m.mp4";
+  FrameWriter::Options o;
+  o.movie_path = movie.string();
+  o.width = w;
+  o.height = h;
+  o.fps = 10;
+  auto frameColour = [](int k, bool left) {
+    return Rgb{left ? 200 : 30, 40 * k, left ? 40 : 210};
+  };
+  fs::path temporary;
+  {
+    FrameWriter writer(o);
+    temporary = writer.movieTemporary();
+    EXPECT_NE(temporary, movie);
+    for (int k = 0; k < n; ++k) {
+      RgbFrame f{std::vector<std::uint8_t>(w * h * 3), w, h, k};
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const Rgb c = frameColour(k, x < w / 2);
+          for (int i = 0; i < 3; ++i) f.rgb[3 * (y * w + x) + i] = static_cast<std::uint8_t>(c[i]);
+        }
+      writer.push(std::move(f));
+    }
+    writer.finish();
+    const auto st = writer.stats();
+    EXPECT_TRUE(st.error.empty()) << st.error;
+    EXPECT_EQ(st.movie_frames, n);
+    EXPECT_EQ(st.pngs, 0);
+  }
+  EXPECT_FALSE(fs::exists(temporary)) << temporary;  // renamed, not copied
+  ASSERT_TRUE(fs::exists(movie));
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path(), movie) << "stray file";
+
+  const VideoInfo info = probeVideo(movie);
+  EXPECT_EQ(info.width, w + 1);
+  EXPECT_EQ(info.height, h + 1);
+  EXPECT_EQ(info.frames, n);
+  const auto frames = decodeVideo(movie, static_cast<std::size_t>(w + 1) * (h + 1) * 3);
+  ASSERT_EQ(frames.size(), static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    auto at = [&](int x, int y) {
+      const std::uint8_t* p = &frames[k][3 * (static_cast<std::size_t>(y) * (w + 1) + x)];
+      return Rgb{p[0], p[1], p[2]};
+    };
+    // Away from the edge between the halves: yuv420p halves the colour resolution.
+    EXPECT_TRUE(near(at(w / 4, h / 2), frameColour(k, true), 12)) << "frame " << k << " left";
+    EXPECT_TRUE(near(at(3 * w / 4, h / 2), frameColour(k, false), 12)) << "frame " << k << " right";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(FrameWriter, FailedMovieLeavesNoFile) {
+  if (!findOnPath("ffmpeg")) GTEST_SKIP() << "ffmpeg not on PATH";
+  // ffmpeg knows no format for this suffix and exits at once: nothing may appear under
+  // the movie's name, and the temporary is cleaned up.
+  const auto dir = freshFolder("badmovie");
+  const auto movie = dir / "m.not-a-container";
+  FrameWriter::Options o;
+  o.movie_path = movie.string();
+  o.width = 16;
+  o.height = 16;
+  {
+    FrameWriter writer(o);
+    writer.push(RgbFrame{std::vector<std::uint8_t>(16 * 16 * 3, 100), 16, 16, 0});
+    writer.finish();
+    EXPECT_FALSE(writer.stats().error.empty());
+  }
+  EXPECT_FALSE(fs::exists(movie));
+  EXPECT_TRUE(fs::is_empty(dir));
   fs::remove_all(dir);
 }
 
@@ -535,7 +664,7 @@ TEST(RenderService, LiveModeDropsInsteadOfWaiting) {
 }
 
 TEST(RenderService, MovieThroughFfmpeg) {
-  if (!findOnPath("ffmpeg")) GTEST_SKIP() << "ffmpeg not on PATH";
+  if (!findOnPath("ffmpeg") || !findOnPath("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH";
   const auto dir = freshFolder("movie");
   const auto movie = dir / "run.mp4";
   RenderSpec spec;
@@ -553,7 +682,10 @@ TEST(RenderService, MovieThroughFfmpeg) {
     EXPECT_TRUE(service.stats().error.empty()) << service.stats().error;
   }
   ASSERT_TRUE(fs::exists(movie));
-  EXPECT_GT(fs::file_size(movie), 500u);
+  const VideoInfo info = probeVideo(movie);
+  EXPECT_EQ(info.width, 162);
+  EXPECT_EQ(info.height, 122);
+  EXPECT_EQ(info.frames, 6);
   fs::remove_all(dir);
 }
 #endif
