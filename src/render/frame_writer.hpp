@@ -50,8 +50,8 @@ class FrameWriter {
     std::string movie_path;  // empty: no movie
     int width = 1280, height = 720;
     double fps = 30.0;
-    // Frames: libdeflate's fastest level. Level 2 packs frames only a few per cent smaller
-    // and is never faster (bench render prints both).
+    // Frames: libdeflate's fastest level. Level 2 packs frames only 1-6% smaller, in the
+    // same time or up to a third more (bench render prints both).
     PngDeflater deflater = PngDeflater::Libdeflate;
     int png_level = 1;
     CoreShare* cores = nullptr;  // leased from push() until the queue is written (may be null)
