@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "coupling/features.hpp"
+#include "scratch_files.hpp"
 #include "runner/progress.hpp"
 #include "input/case_file.hpp"
 #include "input/case_file_toml.hpp"
@@ -23,40 +24,11 @@
 
 using namespace thermosed;
 namespace fs = std::filesystem;
+using thermosed::testing_files::readFile;
+using thermosed::testing_files::TempDir;
 
 namespace {
 
-// A scratch folder per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() /
-            ("thermosed_case_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p) << text;
-    return p;
-  }
-
- private:
-  fs::path path_;
-};
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string shellQuote(const std::string& s) {
   std::string q = "'";

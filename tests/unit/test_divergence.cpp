@@ -14,6 +14,7 @@
 #include <string>
 
 #include "input/units.hpp"
+#include "scratch_files.hpp"
 #include "sim/simulation.hpp"
 
 namespace fs = std::filesystem;
@@ -37,12 +38,6 @@ Result runThermosed(const std::string& args) {
   return r;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 }  // namespace
 
@@ -58,9 +53,9 @@ TEST(Divergence, StopsWithWhereAndWhyAndKeepsLastGoodOutput) {
   EXPECT_NE(r.output.find("tau_f = 0.5002"), std::string::npos) << r.output;  // the probable cause
 
   // The summary says what happened; every file the .pvd names exists and predates the failure.
-  const std::string summary = slurp(out / "summary.json");
+  const std::string summary = thermosed::testing_files::readFile(out / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"diverged\""), std::string::npos);
-  const std::string pvd = slurp(out / "unstable-vortex.pvd");
+  const std::string pvd = thermosed::testing_files::readFile(out / "unstable-vortex.pvd");
   std::regex file_re("file=\"([^\"]+)\"");
   int listed = 0;
   for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), file_re); it != std::sregex_iterator(); ++it) {
