@@ -44,9 +44,13 @@ RollingResult slideToRolling(const ContactLaw& law, double static_overlap, int s
 }
 
 void expectRollingAtTwoThirds(const RollingResult& r, double mu, double g) {
-  // Tolerance 0.5% of v0: the tangential spring still rings slightly after the slip ends.
-  EXPECT_NEAR(r.v_final, 2.0 / 3.0, 0.005);
-  EXPECT_NEAR(r.omega_r_final, -r.v_final, 0.005);
+  // The floor's forces act through the contact point, so m v - I omega / R is conserved by
+  // each kick exactly (the contact force enters v and omega with the same lever arm): once
+  // it rolls, v = 2/3 v0 to round-off, whatever the sub-step. What can fail is the torque's
+  // sign or arm, and the slip not ending; 1e-6 of v0 leaves room for the tangential spring's
+  // ring-down (measured: both within 1e-14 after 800 steps).
+  EXPECT_NEAR(r.v_final, 2.0 / 3.0, 1e-6);
+  EXPECT_NEAR(r.omega_r_final, -r.v_final, 1e-6);
   // Sliding decelerates at mu g while omega R grows at 2 mu g: rolling after v0 / (3 mu g).
   const double t_roll = 0.01 / (3.0 * mu * g);
   EXPECT_NEAR(r.slip_end_time, t_roll, 0.1 * t_roll);
