@@ -27,7 +27,8 @@ struct RepulsionLaw {
   double force_scale = 1.0;        // c_ij, e.g. the buoyant weight (rho_s - rho_f) pi R^2 g
 };
 
-// Linear spring-dashpot with a Coulomb-limited tangential spring (Cundall & Strack 1979).
+// Linear spring-dashpot with a Coulomb-limited tangential spring (Cundall & Strack 1979);
+// the tangential dashpot has the normal one's damping ratio (eta_t from k_t and m*).
 struct SpringDashpotLaw {
   double normal_stiffness = 1.0;   // k_n, force / length
   double restitution = 0.9;        // e in (0, 1]: sets the normal damping

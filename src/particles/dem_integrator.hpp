@@ -8,12 +8,13 @@
 //   v+ = v + h/2 a,  x' = x + h v+,  v* = v + h a,  a' = a(x', v*),  v' = v+ + h/2 a'
 // (same for omega and the angle). For position-dependent forces (elastic contacts) this is
 // plain velocity Verlet: second order and symplectic. Evaluating the damping at v* rather
-// than at v+ (LIGGGHTS' choice) keeps its error O(h^2) as well: at 20 sub-steps per
-// contact the restitution coefficient comes out within 1% instead of ~10% for e = 0.1.
-// The tangential springs advance by h times the half-step slip velocity (midpoint rule).
-// A contact that begins or ends within a sub-step enters its closing kick with the
-// correction of ContactLoads (contact_forces.hpp), so that the jump of the damping force
-// does not make the collision first order in h.
+// than at v+ (LIGGGHTS' choice) keeps its error O(h^2) as well, and so does the correction
+// of the closing kick for a contact that begins or ends within a sub-step (ContactLoads,
+// contact_forces.hpp), where the dashpot force jumps. Without these two, e = 0.1 came out
+// up to ~15% low at 20 sub-steps per contact; with them, within 3% at 20 and 0.6% at 40
+// (tests/unit/test_dem_spring_dashpot.cpp). The tangential springs advance by h times the
+// half-step slip velocity (midpoint rule). Frozen loads make the fluid coupling itself first
+// order in the fluid step, as any explicit sub-cycling does.
 #include <Eigen/Core>
 #include <optional>
 #include <span>
