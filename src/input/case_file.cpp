@@ -301,6 +301,30 @@ bool TableReader::read(const std::string& key, Eigen::Vector2d& out) {
   return true;
 }
 
+bool TableReader::read(const std::string& key, std::vector<double>& out) {
+  const toml::node* n = lookup(*state_, key, keyPath(key));
+  if (!n) return false;
+  std::vector<double> v;
+  auto number = [&](const toml::node* e) {
+    double d = 0.0;
+    if (auto f = e->as_floating_point())
+      d = f->get();
+    else if (auto i = e->as_integer())
+      d = static_cast<double>(i->get());
+    else
+      fail(key, "must be a number or an array of numbers");
+    if (!std::isfinite(d)) fail(key, "must hold finite numbers");
+    return d;
+  };
+  if (auto a = n->as_array()) {
+    for (const toml::node& e : *a) v.push_back(number(&e));
+  } else {
+    v.push_back(number(n));
+  }
+  out = std::move(v);
+  return true;
+}
+
 bool TableReader::read(const std::string& key, std::array<int, 2>& out) {
   const toml::node* n = lookup(*state_, key, keyPath(key));
   if (!n) return false;

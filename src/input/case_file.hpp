@@ -117,6 +117,7 @@ class TableReader {
   bool read(const std::string& key, Eigen::Vector2d& out);          // [x, y]
   bool read(const std::string& key, std::array<int, 2>& out);       // [a, b], integers
   bool read(const std::string& key, std::vector<std::string>& out); // ["a", "b"]
+  bool read(const std::string& key, std::vector<double>& out);      // [1, 2.5, ...], or one number as [x]
   // Strings from a fixed set; the message lists them.
   bool readChoice(const std::string& key, std::string& out, const std::vector<std::string>& allowed);
   template <class E>
