@@ -28,6 +28,7 @@
 #include "render/render_service.hpp"
 #include "runner/case_run.hpp"
 #include "util/core_share.hpp"
+#include "util/json.hpp"
 
 namespace thermosed {
 
@@ -137,15 +138,30 @@ int benchSlowdown(const SlowdownOptions& o) {
     auto mean_ms = [&](int k) { return full_steps[k] ? 1e3 * full_step_s[k] / full_steps[k] : 0.0; };
     const double full_step_excess = mean_ms(0) > 0 ? mean_ms(1) / mean_ms(0) - 1.0 : 0.0;
     if (o.json) {
-      std::printf(
-          "{\"bench\":\"slowdown\",\"case\":\"%s\",\"nx\":%d,\"ny\":%d,\"every\":%d,\"width\":%d,\"height\":%d,"
-          "\"views\":%zu,\"steps_each\":%ld,\"with_s\":%.4f,\"without_s\":%.4f,\"slowdown\":%.4f,"
-          "\"median_group_slowdown\":%.4f,\"min_group\":%.4f,\"max_group\":%.4f,\"frames\":%ld,\"dropped\":%ld,"
-          "\"draw_ms\":%.2f,\"encode_ms\":%.2f,\"snapshot_ms\":%.2f,\"full_team_step_ms\":[%.4f,%.4f],"
-          "\"threads\":%d}\n",
-          spec.name.c_str(), o.nx, o.ny, o.every, render.width(), render.height(), spec.render.views.size(), steps,
-          with, without, ratio, median, sorted.front(), sorted.back(), frames, dropped, after.mean_ms_per_frame,
-          after.mean_encode_ms, snapshot_ms, mean_ms(0), mean_ms(1), cores.totalThreads());
+      Json j = Json::object();
+      j["bench"] = "slowdown";
+      j["case"] = spec.name;
+      j["nx"] = o.nx;
+      j["ny"] = o.ny;
+      j["every"] = o.every;
+      j["width"] = render.width();
+      j["height"] = render.height();
+      j["views"] = static_cast<long>(spec.render.views.size());
+      j["steps_each"] = steps;
+      j["with_s"] = with;
+      j["without_s"] = without;
+      j["slowdown"] = ratio;
+      j["median_group_slowdown"] = median;
+      j["min_group"] = sorted.front();
+      j["max_group"] = sorted.back();
+      j["frames"] = frames;
+      j["dropped"] = dropped;
+      j["draw_ms"] = after.mean_ms_per_frame;
+      j["encode_ms"] = after.mean_encode_ms;
+      j["snapshot_ms"] = snapshot_ms;
+      j["full_team_step_ms"] = Json(Json::Array{Json(mean_ms(0)), Json(mean_ms(1))});
+      j["threads"] = cores.totalThreads();
+      std::printf("%s\n", j.dump().c_str());
     } else {
       if (o.team_toggle_steps > 0)
         std::printf("team-toggle cost: %s %dx%d, %d of every %d steps on one OpenMP thread fewer, no frames, %d OpenMP "

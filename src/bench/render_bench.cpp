@@ -10,6 +10,7 @@
 #include "render/offscreen_context.hpp"
 #include "render/scene_pipeline.hpp"
 #include "render/synthetic_scene.hpp"
+#include "util/json.hpp"
 
 namespace thermosed {
 
@@ -76,15 +77,27 @@ int benchRender(bool json) {
     };
     const double ms = mean(frame_ms), fps = ms > 0 ? 1000.0 / ms : 0.0;
     if (json) {
-      std::printf(
-          "{\"bench\":\"render\",\"width\":%d,\"height\":%d,\"field\":[%d,%d],\"particles\":%d,"
-          "\"trajectory_points\":%d,\"frames\":%zu,\"fps\":%.2f,\"ms_per_frame\":%.2f,\"median_ms\":%.2f,"
-          "\"update_ms\":%.2f,\"draw_ms\":%.2f,\"readback_ms\":%.2f,\"png_ms\":%.2f,\"png_bytes\":%zu,"
-          "\"png_level\":%d,\"png_level2_ms\":%.2f,\"png_level2_bytes\":%zu,\"gl\":\"%s\"}\n",
-          kWidth, kHeight, kNodes, kNodes, kParticles, kTrail, frame_ms.size(), fps, ms, median(frame_ms),
-          mean(update_ms), mean(draw_ms), mean(read_ms), png_ms, png.size(), frames.png_level, level2_ms,
-          png_level2.size(),
-          context.glDescription());
+      Json j = Json::object();
+      j["bench"] = "render";
+      j["width"] = kWidth;
+      j["height"] = kHeight;
+      j["field"] = Json(Json::Array{Json(kNodes), Json(kNodes)});
+      j["particles"] = kParticles;
+      j["trajectory_points"] = kTrail;
+      j["frames"] = static_cast<long>(frame_ms.size());
+      j["fps"] = fps;
+      j["ms_per_frame"] = ms;
+      j["median_ms"] = median(frame_ms);
+      j["update_ms"] = mean(update_ms);
+      j["draw_ms"] = mean(draw_ms);
+      j["readback_ms"] = mean(read_ms);
+      j["png_ms"] = png_ms;
+      j["png_bytes"] = static_cast<long>(png.size());
+      j["png_level"] = frames.png_level;
+      j["png_level2_ms"] = level2_ms;
+      j["png_level2_bytes"] = static_cast<long>(png_level2.size());
+      j["gl"] = context.glDescription();
+      std::printf("%s\n", j.dump().c_str());
     } else {
       std::printf("render benchmark: %dx%d, %dx%d temperature field, %d discs, %d-point trajectories\n", kWidth,
                   kHeight, kNodes, kNodes, kParticles, kTrail);
