@@ -11,12 +11,12 @@ namespace thermosed::particles {
 
 namespace {
 
-// Lengths in the case file: metres when domain.dx is given, else nodes. A position is
-// measured from the lower-left corner of the box, which lies half a node outside node
-// (0, 0) (half-way bounce-back walls).
+// Lengths in the case file: metres when domain.dx is given, else nodes. Positions use the
+// frame of the VTK exports: node (i, j) at (i dx, j dx), so the half-way bounce-back walls
+// lie at -dx/2 and (n - 1/2) dx.
 double lengthToNodes(const CaseSpec& spec, double v) { return spec.dx > 0.0 ? v / spec.dx : v; }
 Eigen::Vector2d positionToNodes(const CaseSpec& spec, const Eigen::Vector2d& p) {
-  return spec.dx > 0.0 ? Eigen::Vector2d(p / spec.dx - Eigen::Vector2d(0.5, 0.5)) : p;
+  return spec.dx > 0.0 ? Eigen::Vector2d(p / spec.dx) : p;
 }
 
 // The properties a group gives its particles, read from [particles] and overridable in

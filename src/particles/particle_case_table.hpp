@@ -14,8 +14,9 @@
 //                                    without physical units)
 //
 //   [[particle]]                     one disc; any default above may be overridden
-//   position = [1.0e-2, 4.0e-2]      centre [m] from the lower-left corner of the box (its walls)
-//                                    with domain.dx given, else [nodes] (node (i, j) at (i, j))
+//   position = [1.0e-2, 4.0e-2]      centre [m] with domain.dx given, else [nodes]; in the frame of
+//                                    the VTK exports: node (i, j) at (i dx, j dx), walls at -dx/2
+//                                    and (n - 1/2) dx
 //   velocity = [0.0, 0.0]            initial [m/s] or lattice
 //   angular_velocity = 0.0           initial [rad/s] or [rad per step]
 //

@@ -58,9 +58,9 @@ density_ratio = 1.01
   EXPECT_DOUBLE_EQ(l.gravity.y(), -1e-5);
 }
 
-TEST(ParticleTable, PhysicalPositionsAreMeasuredFromTheWalls) {
-  // dx = 1e-4 m: the box's lower-left corner is half a node outside node (0, 0), so a centre
-  // at (1 cm, 4 cm) is node (99.5, 399.5); a diameter of 0.25 cm is 25 nodes.
+TEST(ParticleTable, PhysicalPositionsInTheFrameOfTheExports) {
+  // dx = 1e-4 m, node (i, j) at (i dx, j dx) as in the VTK files: a centre at (1 cm, 4 cm)
+  // is node (100, 400); a diameter of 0.25 cm is 25 nodes.
   const CaseSpec spec = parseCaseText(box(200, 600, "1e-4") + R"(
 [[particle]]
 position = [1.0e-2, 4.0e-2]
@@ -68,8 +68,8 @@ diameter = 0.25e-2
 )",
                                       "p.toml", {}, kSchema);
   const ParticleSpec& p = particlesOf(spec).particles.at(0);
-  EXPECT_NEAR(p.position.x(), 99.5, 1e-9);
-  EXPECT_NEAR(p.position.y(), 399.5, 1e-9);
+  EXPECT_NEAR(p.position.x(), 100.0, 1e-9);
+  EXPECT_NEAR(p.position.y(), 400.0, 1e-9);
   EXPECT_NEAR(p.diameter, 25.0, 1e-9);
 }
 
