@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace thermosed::ibm {
@@ -15,18 +16,21 @@ int wrap(int i, int n) { return ((i % n) + n) % n; }
 }  // namespace
 
 void TransferOperator::build(const std::vector<Eigen::Vector2d>& points, std::size_t spreading_points,
-                             DeltaKernel kernel, const GridInfo& grid) {
+                             const std::vector<DeltaKernel>& kernels, const GridInfo& grid) {
+  if (kernels.size() != points.size()) throw std::invalid_argument("transfer operator: one kernel per point");
   spreading_ = std::min(spreading_points, points.size());
   nodes_.clear();
   point_start_.assign(1, 0);
   point_slot_.clear();
   point_weight_.clear();
-  const double R = supportRadius(kernel);
   std::unordered_map<std::size_t, unsigned> slot_of;
   slot_of.reserve(points.size() * 16);
   double wx[8], wy[8];
   int ix[8], iy[8];
-  for (const Eigen::Vector2d& p : points) {
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Eigen::Vector2d& p = points[k];
+    const DeltaKernel kernel = kernels[k];
+    const double R = supportRadius(kernel);
     // Nodes i with |p - i| < R; the tensor-product weights phi(dx) phi(dy) (h = 1).
     int nxs = 0, nys = 0;
     for (int i = static_cast<int>(std::floor(p.x() - R)); i <= static_cast<int>(std::ceil(p.x() + R)); ++i) {

@@ -26,8 +26,14 @@ class TransferOperator {
  public:
   // points: every interpolation point; the first `spreading_points` of them also spread.
   // Support nodes outside a non-periodic domain are dropped (their weight is lost).
+  // kernels[k] is the delta kernel of point k (bodies of one operator may differ).
+  void build(const std::vector<Eigen::Vector2d>& points, std::size_t spreading_points,
+             const std::vector<DeltaKernel>& kernels, const GridInfo& grid);
+  // Every point with the same kernel.
   void build(const std::vector<Eigen::Vector2d>& points, std::size_t spreading_points, DeltaKernel kernel,
-             const GridInfo& grid);
+             const GridInfo& grid) {
+    build(points, spreading_points, std::vector<DeltaKernel>(points.size(), kernel), grid);
+  }
 
   std::size_t pointCount() const { return point_start_.empty() ? 0 : point_start_.size() - 1; }
   std::size_t spreadingCount() const { return spreading_; }
