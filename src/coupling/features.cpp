@@ -2,12 +2,14 @@
 
 #include "ibm/body_case_table.hpp"
 #include "ibm/immersed_bodies.hpp"
+#include "ibm/immersed_body_setup.hpp"
 
 namespace thermosed {
 
 namespace {
 
-// [[body]]: immersed cylinders, held or moving at a prescribed velocity (src/ibm/).
+// [[body]]: immersed cylinders, held or moving at a prescribed velocity (src/ibm/). Each body
+// joins the simulation's body state; the module keeps its numerics by id.
 Feature immersedBodies() {
   Feature f;
   f.name = "immersed_bodies";
@@ -15,7 +17,8 @@ Feature immersedBodies() {
   f.build = [](const CaseSpec& spec, const LatticeSetup& setup, SimulationParts& parts) {
     const auto* list = spec.extensions.find<ibm::BodyList>();
     if (!list || list->bodies.empty()) return;
-    parts.modules.push_back(std::make_unique<ibm::ImmersedBodies>(list->bodies, setup.lattice));
+    std::vector<ibm::ImmersedBody> bodies = ibm::addImmersedBodies(list->bodies, setup.lattice, parts.bodies);
+    parts.modules.push_back(std::make_unique<ibm::ImmersedBodies>(std::move(bodies), setup.lattice));
   };
   return f;
 }

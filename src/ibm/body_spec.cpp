@@ -13,6 +13,25 @@ std::string thermalConditionName(ThermalCondition c) {
   return "?";
 }
 
+BodyNumerics BodySpec::numerics() const {
+  BodyNumerics n;
+  n.fluid_inside = fluid_inside;
+  n.kernel = kernel;
+  n.marker_spacing = marker_spacing;
+  n.forcing_iterations = forcing_iterations;
+  n.forcing_tolerance = forcing_tolerance;
+  n.neumann_scheme = neumann_scheme;
+  n.probe_spacing = probe_spacing;
+  n.probe_offset = probe_offset;
+  n.thermal_iterations = thermal_iterations;
+  n.thermal_tolerance = thermal_tolerance;
+  n.reference_velocity = reference_velocity;
+  n.reference_temperature = reference_temperature;
+  n.track_internal_fluid =
+      !fluid_inside && (internal_fluid == InternalFluid::On || (internal_fluid == InternalFluid::Auto && moves()));
+  return n;
+}
+
 void validateBodySpec(const BodySpec& s) {
   const std::string who = "body '" + s.name + "': ";
   if (!(s.diameter > 0.0)) throw std::runtime_error(who + "diameter must be positive");

@@ -1,7 +1,7 @@
 #pragma once
 // One immersed circular body as declared in a case file ([[body]] table), lattice units.
 // Keys (all optional except position and diameter):
-//   name = "cylinder"             label used in diagnostics ("<name>.cd", ...); default "body<i>"
+//   name = "cylinder"             label of the body's rows in bodies.csv; default "body<i>"
 //   position = [x, y]             centre [nodes; node (i, j) sits at (i, j)], or
 //   position_fraction = [fx, fy]  centre as fractions of the node range: x = fx (nx - 1), y = fy (ny - 1)
 //   diameter = 40.0               [nodes]; default: fluid.length_scale (the body sets the scale)
@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "ibm/body_numerics.hpp"
 #include "ibm/delta_kernel.hpp"
 #include "sim/body_state.hpp"
 
@@ -46,8 +47,6 @@ namespace thermosed::ibm {
 
 // The body state's thermal condition (sim/body_state.hpp), under the ibm:: name too.
 using thermosed::ThermalCondition;
-enum class NeumannScheme { FluxJump, LineSource };
-enum class InternalFluid { Auto, On, Off };
 
 struct BodySpec {
   std::string name;
@@ -69,11 +68,7 @@ struct BodySpec {
   NeumannScheme neumann_scheme = NeumannScheme::FluxJump;
   double probe_spacing = 1.0;
   double probe_offset = -1.0;  // < 0: 2 supportRadius(kernel), reduced to fit inside small bodies
-  double probeOffset() const {
-    if (probe_offset >= 0.0) return probe_offset;
-    const double room = fluid_inside ? 1e300 : radius() - 2.0 * probe_spacing - 1.0;
-    return std::max(0.0, std::min(2.0 * supportRadius(kernel), room));
-  }
+  double probeOffset() const { return numerics().probeOffset(radius()); }
   int thermal_iterations = 1;
   double thermal_tolerance = 0.0;
 
@@ -84,6 +79,8 @@ struct BodySpec {
   double radius() const { return 0.5 * diameter; }
   bool moves() const { return velocity.squaredNorm() > 0.0; }
   bool rotates() const { return angular_velocity != 0.0; }
+  // The coupling's numerics (internal fluid resolved: "auto" is on when the body translates).
+  BodyNumerics numerics() const;
 };
 
 // Throws std::runtime_error when a spec is impossible (non-positive diameter, ...).

@@ -3,6 +3,7 @@
 // set-ups, benchmarks and tests use instead of stepping the module by hand.
 //   IbmScene scene = makeIbmScene(config, {cylinder});
 //   scene.sim->step();  scene.bodies->bodyDiagnostics(0).cd ...
+// The bodies get ids 0, 1, ... in the order given; their state is scene.sim->bodies().
 #include <memory>
 #include <vector>
 
@@ -16,6 +17,7 @@ struct IbmScene {
   std::unique_ptr<Simulation> sim;
   ImmersedBodies* bodies = nullptr;  // owned by sim
   Lattice& lattice() { return sim->lattice(); }
+  BodyState& state() { return sim->bodies(); }
   void step(long n) {
     for (long i = 0; i < n; ++i) sim->step();
   }

@@ -6,10 +6,12 @@
 #include <iomanip>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
 #include "util/atomic_file.hpp"
+#include "util/byte_stream.hpp"
 
 namespace thermosed::ibm {
 
@@ -37,91 +39,168 @@ Extrapolation quadraticAtZero(const double s[3]) {
 constexpr int kProbes = 6;
 constexpr double kProbeSide[kProbes] = {-1, -1, -1, 1, 1, 1};
 constexpr double kProbeStep[kProbes] = {0, 1, 2, 0, 1, 2};
-double probeDistance(const BodySpec& s, int k) { return kProbeSide[k] * (s.probeOffset() + kProbeStep[k] * s.probe_spacing); }
-Extrapolation sideExtrapolation(const BodySpec& s, int side) {
-  const double d[3] = {probeDistance(s, side * 3), probeDistance(s, side * 3 + 1), probeDistance(s, side * 3 + 2)};
+double probeDistance(const BodyNumerics& n, double radius, int k) {
+  return kProbeSide[k] * (n.probeOffset(radius) + kProbeStep[k] * n.probe_spacing);
+}
+Extrapolation sideExtrapolation(const BodyNumerics& n, double radius, int side) {
+  const double d[3] = {probeDistance(n, radius, side * 3), probeDistance(n, radius, side * 3 + 1),
+                       probeDistance(n, radius, side * 3 + 2)};
   return quadraticAtZero(d);
+}
+
+// v turned counter-clockwise by the angle of (c, s) = (cos, sin).
+Eigen::Vector2d turned(const Eigen::Vector2d& v, double c, double s) {
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
 }  // namespace
 
-ImmersedBodies::ImmersedBodies(std::vector<BodySpec> bodies, const LatticeConfig& config) {
+ImmersedBodies::ImmersedBodies(std::vector<ImmersedBody> bodies, const LatticeConfig& config) {
   grid_.nx = config.nx;
   grid_.ny = config.ny;
   grid_.periodic_x = config.boundaries.periodicX();
   grid_.periodic_y = config.boundaries.periodicY();
   thermal_lattice_ = config.thermal;
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
+  for (ImmersedBody& ib : bodies) {
+    if (slot_of_.count(ib.id)) throw std::invalid_argument("immersed bodies: body id " + std::to_string(ib.id) + " is given twice");
     Body b;
-    b.spec = std::move(bodies[i]);
-    if (b.spec.name.empty()) b.spec.name = "body" + std::to_string(i);
-    if (b.spec.heat_flux_dimensionless)
-      b.spec.heat_flux = *b.spec.heat_flux_dimensionless * (config.tau_g - 0.5) / 3.0 / b.spec.diameter;  // q = k/D
-    if (b.spec.reference_velocity == 0.0) {
-      // Default U_inf for Cd and Cl: the inlet's velocity (the mean, 2/3 of the peak, if parabolic).
-      for (Side side : kAllSides) {
-        const FlowBoundary& fb = config.boundaries.flowAt(side);
-        if (fb.kind != FlowBoundaryKind::VelocityInlet) continue;
-        b.spec.reference_velocity = fb.velocity.norm() * (fb.parabolic ? 2.0 / 3.0 : 1.0);
-        break;
-      }
-    }
-    validateBodySpec(b.spec);
-    if (b.spec.thermal != ThermalCondition::None && !config.thermal)
-      throw std::runtime_error("body '" + b.spec.name + "' has a thermal condition but the case has no [heat]");
-    b.internal = !b.spec.fluid_inside && (b.spec.internal_fluid == InternalFluid::On ||
-                                          (b.spec.internal_fluid == InternalFluid::Auto && b.spec.moves()));
-    any_thermal_body_ = any_thermal_body_ || b.spec.thermal != ThermalCondition::None;
-    max_forcing_iterations_ = std::max(max_forcing_iterations_, b.spec.forcing_iterations);
-    if (b.spec.thermal == ThermalCondition::Dirichlet)
-      max_thermal_iterations_ = std::max(max_thermal_iterations_, b.spec.thermal_iterations);
+    b.id = ib.id;
+    b.numerics = ib.numerics;
+    max_forcing_iterations_ = std::max(max_forcing_iterations_, b.numerics.forcing_iterations);
+    slot_of_[b.id] = bodies_.size();
     bodies_.push_back(std::move(b));
   }
-  buildGeometry();
 }
 
-void ImmersedBodies::requireFields(LatticeConfig& config) const {
+void ImmersedBodies::requireFields(LatticeConfig& config, const BodyState& state) const {
   if (bodies_.empty()) return;
   config.external_force_field = true;
-  if (any_thermal_body_ && config.thermal) config.heat_source_field = true;
+  bool thermal = false;
+  for (const Body& b : bodies_) {
+    const long i = state.indexOf(b.id);
+    if (i < 0) throw std::runtime_error("immersed bodies: body id " + std::to_string(b.id) + " is not in the body state");
+    thermal = thermal || state.thermal[static_cast<std::size_t>(i)] != ThermalCondition::None;
+  }
+  if (thermal && config.thermal) config.heat_source_field = true;
 }
 
-void ImmersedBodies::buildGeometry() {
-  points_.clear();
-  volume_.clear();
-  target_.clear();
-  body_of_.clear();
-  for (std::size_t bi = 0; bi < bodies_.size(); ++bi) {
-    Body& b = bodies_[bi];
-    b.markers = circleMarkers(b.spec.position, b.spec.radius(), b.spec.marker_spacing, b.spec.fluid_inside);
-    b.begin = points_.size();
-    for (std::size_t l = 0; l < b.markers.size(); ++l) {
-      points_.push_back(b.markers.position[l]);
-      volume_.push_back(b.markers.volume);
-      // U_l = U_c + omega x (X_l - X_c) (physics.md Sec. 3.1).
-      target_.push_back(rigidVelocity(b.spec.velocity, b.spec.angular_velocity, b.markers.position[l] - b.spec.position));
-      body_of_.push_back(static_cast<int>(bi));
-    }
-    b.end = points_.size();
+const ImmersedBodies::Body& ImmersedBodies::body(int id) const {
+  auto it = slot_of_.find(id);
+  if (it == slot_of_.end()) throw std::out_of_range("immersed bodies: no body with id " + std::to_string(id));
+  return bodies_[it->second];
+}
+
+void ImmersedBodies::followState(const BodyState& state) {
+  // A body gone from the state leaves the module: its markers are dropped and the rest laid out anew.
+  const std::size_t before = bodies_.size();
+  std::erase_if(bodies_, [&](const Body& b) { return state.indexOf(b.id) < 0; });
+  if (bodies_.size() != before) {
+    slot_of_.clear();
+    for (std::size_t i = 0; i < bodies_.size(); ++i) slot_of_[bodies_[i].id] = i;
+    laid_out_ = false;
   }
-  marker_count_ = points_.size();
-  // Neumann probes on both sides along the normal (physics.md Sec. 3.5 step 1).
+  bool moved = false;
   for (Body& b : bodies_) {
-    b.probe_begin = points_.size();
-    if (b.spec.thermal != ThermalCondition::Neumann) continue;
-    for (std::size_t l = 0; l < b.markers.size(); ++l)
-      for (int k = 0; k < kProbes; ++k)
-        points_.push_back(b.markers.position[l] + probeDistance(b.spec, k) * b.markers.normal[l]);
+    const auto i = static_cast<std::size_t>(state.indexOf(b.id));
+    b.temperature = state.temperature[i];
+    b.heat_flux = state.heat_flux[i];
+    const Pose now{state.position[i], state.velocity[i], state.angle[i], state.angular_velocity[i]};
+    if (!laid_out_) {
+      b.name = state.name[i];
+      b.thermal = state.thermal[i];
+      b.radius = state.radius[i];
+      b.diameter = 2.0 * b.radius;
+      b.pose = now;
+      continue;
+    }
+    if (now == b.pose) continue;
+    const bool displaced = now.position != b.pose.position || now.angle != b.pose.angle;
+    b.pose = now;
+    if (displaced) {
+      placeMarkers(b);
+      if (b.numerics.track_internal_fluid) buildInterior(b);
+      moved = true;
+    }
+    setTargets(b);
   }
-  // One operator for every body: supports that overlap share their nodes.
-  // A body's kernel applies to its own points; mixed kernels need one operator each,
-  // so for now every body must use the first body's kernel.
-  if (!bodies_.empty()) {
-    for (const Body& b : bodies_)
-      if (b.spec.kernel != bodies_.front().spec.kernel)
-        throw std::runtime_error("all bodies of a case must use the same delta kernel");
-    op_.build(points_, marker_count_, bodies_.front().spec.kernel, grid_);
+  if (!laid_out_) {
+    layOut();
+  } else if (moved) {
+    buildSupports();
   }
-  const std::size_t nb = op_.bandSize(), np = points_.size();
+}
+
+void ImmersedBodies::layOut() {
+  any_thermal_body_ = false;
+  max_thermal_iterations_ = 1;
+  std::size_t markers = 0;
+  for (Body& b : bodies_) {
+    b.shape = circleMarkers(Eigen::Vector2d::Zero(), b.radius, b.numerics.marker_spacing, b.numerics.fluid_inside);
+    b.begin = markers;
+    markers += b.shape.size();
+    b.end = markers;
+    any_thermal_body_ = any_thermal_body_ || b.thermal != ThermalCondition::None;
+    if (b.thermal == ThermalCondition::Dirichlet)
+      max_thermal_iterations_ = std::max(max_thermal_iterations_, b.numerics.thermal_iterations);
+  }
+  marker_count_ = markers;
+  // Neumann probes on both sides along the normal (physics.md Sec. 3.5 step 1), after all markers.
+  std::size_t points = markers;
+  for (Body& b : bodies_) {
+    b.probe_begin = points;
+    if (b.thermal == ThermalCondition::Neumann) points += kProbes * b.shape.size();
+  }
+  points_.assign(points, Eigen::Vector2d::Zero());
+  point_kernel_.assign(points, DeltaKernel::Cosine4);
+  volume_.assign(marker_count_, 0.0);
+  target_.assign(marker_count_, Eigen::Vector2d::Zero());
+  for (Body& b : bodies_) {
+    std::fill(volume_.begin() + b.begin, volume_.begin() + b.end, b.shape.volume);
+    std::fill(point_kernel_.begin() + b.begin, point_kernel_.begin() + b.end, b.numerics.kernel);
+    if (b.thermal == ThermalCondition::Neumann)
+      std::fill(point_kernel_.begin() + b.probe_begin, point_kernel_.begin() + b.probe_begin + kProbes * b.shape.size(),
+                b.numerics.kernel);
+    placeMarkers(b);
+    setTargets(b);
+  }
+  const std::size_t np = points_.size();
+  for (auto* v : {&p_rho_, &p_a_, &p_b_, &p_T_, &surface_T_}) v->assign(np, 0.0);
+  for (auto* v : {&spread_x_, &spread_y_, &spread_s_, &source_}) v->assign(marker_count_, 0.0);
+  force_.assign(marker_count_, Eigen::Vector2d::Zero());
+  for (Body& b : bodies_)
+    if (b.numerics.track_internal_fluid) buildInterior(b);
+  laid_out_ = true;
+  buildSupports();
+}
+
+void ImmersedBodies::placeMarkers(Body& b) {
+  // X_l = X_c + R(theta) r_l, n_l = R(theta) n0_l: a rigid motion of the shape (physics.md Sec. 3.1).
+  // At theta = 0 the offsets are added unturned, as circleMarkers would place them.
+  const bool turn = b.pose.angle != 0.0;
+  const double c = std::cos(b.pose.angle), s = std::sin(b.pose.angle);
+  const Eigen::Vector2d X = b.pose.position;
+  for (std::size_t k = 0; k < b.shape.size(); ++k) {
+    const Eigen::Vector2d r = turn ? turned(b.shape.position[k], c, s) : b.shape.position[k];
+    points_[b.begin + k] = X + r;
+  }
+  if (b.thermal != ThermalCondition::Neumann) return;
+  for (std::size_t k = 0; k < b.shape.size(); ++k) {
+    const Eigen::Vector2d n = turn ? turned(b.shape.normal[k], c, s) : b.shape.normal[k];
+    for (int j = 0; j < kProbes; ++j)
+      points_[b.probe_begin + kProbes * k + j] = points_[b.begin + k] + probeDistance(b.numerics, b.radius, j) * n;
+  }
+}
+
+void ImmersedBodies::setTargets(const Body& b) {
+  // U_l = U_c + omega x (X_l - X_c) (physics.md Sec. 3.1).
+  for (std::size_t l = b.begin; l < b.end; ++l)
+    target_[l] = rigidVelocity(b.pose.velocity, b.pose.angular_velocity, points_[l] - b.pose.position);
+}
+
+void ImmersedBodies::buildSupports() {
+  // One operator for every body, each point with its body's kernel: supports that overlap share their nodes.
+  op_.build(points_, marker_count_, point_kernel_, grid_);
+  ++support_builds_;
+  const std::size_t nb = op_.bandSize();
   band_rows_[0] = grid_.ny;
   band_rows_[1] = 0;
   for (std::size_t n : op_.nodes()) {
@@ -132,11 +211,6 @@ void ImmersedBodies::buildGeometry() {
   if (nb == 0) band_rows_[0] = band_rows_[1] = 0;
   moments_.resize(nb);
   for (auto* v : {&rho_b_, &ux_b_, &uy_b_, &T_b_, &fx_b_, &fy_b_, &G_b_, &work_b_}) v->assign(nb, 0.0);
-  for (auto* v : {&p_rho_, &p_a_, &p_b_, &p_T_, &surface_T_}) v->assign(np, 0.0);
-  for (auto* v : {&spread_x_, &spread_y_, &spread_s_, &source_}) v->assign(marker_count_, 0.0);
-  force_.assign(marker_count_, Eigen::Vector2d::Zero());
-  for (Body& b : bodies_)
-    if (b.internal) buildInterior(b);
 }
 
 void ImmersedBodies::buildInterior(Body& b) const {
@@ -144,8 +218,8 @@ void ImmersedBodies::buildInterior(Body& b) const {
   b.inner_nodes.clear();
   b.inner_fraction.clear();
   b.inner_offset.clear();
-  const double R = b.spec.radius();
-  const Eigen::Vector2d c = b.spec.position;
+  const double R = b.radius;
+  const Eigen::Vector2d c = b.pose.position;
   for (int y = static_cast<int>(std::floor(c.y() - R - 1)); y <= static_cast<int>(std::ceil(c.y() + R + 1)); ++y) {
     for (int x = static_cast<int>(std::floor(c.x() - R - 1)); x <= static_cast<int>(std::ceil(c.x() + R + 1)); ++x) {
       int inside = 0;
@@ -164,8 +238,10 @@ void ImmersedBodies::buildInterior(Body& b) const {
   }
 }
 
-void ImmersedBodies::beforeCollision(Lattice& lattice) {
+void ImmersedBodies::beforeCollision(StepContext& context) {
+  followState(context.bodies);
   if (bodies_.empty()) return;
+  Lattice& lattice = context.lattice;
   if (!lattice.forceX()) throw std::runtime_error("immersed bodies: the lattice has no external force field");
   const std::size_t nb = op_.bandSize();
   // Predictor moments at the band (our fields were zeroed there after the last step).
@@ -188,23 +264,22 @@ void ImmersedBodies::thermalForcing(const Lattice& lattice) {
   alpha_ = (lattice.config().tau_g - 0.5) / 3.0;  // alpha = c_s^2 (tau_g - 1/2) (physics.md Sec. 2.3)
   op_.interpolate(T_b_.data(), p_T_.data());  // T* at markers and probes
   std::vector<Extrapolation> inner_extrapolation;
-  for (const Body& b : bodies_) inner_extrapolation.push_back(sideExtrapolation(b.spec, 0));
+  for (const Body& b : bodies_) inner_extrapolation.push_back(sideExtrapolation(b.numerics, b.radius, 0));
   for (const Body& b : bodies_) {
-    const BodySpec& s = b.spec;
     for (std::size_t l = b.begin; l < b.end; ++l) {
       double S = 0.0;
-      if (s.thermal == ThermalCondition::Dirichlet) {
-        S = 2.0 * (s.temperature - p_T_[l]);  // S_l = 2 (T_w - T*_l)/dt, second-order pairing (Sec. 3.4)
-      } else if (s.thermal == ThermalCondition::Neumann) {
-        if (s.neumann_scheme == NeumannScheme::LineSource) {
-          S = s.heat_flux;  // sigma = -alpha gamma_w = q (Sec. 3.5 step 5)
+      if (b.thermal == ThermalCondition::Dirichlet) {
+        S = 2.0 * (b.temperature - p_T_[l]);  // S_l = 2 (T_w - T*_l)/dt, second-order pairing (Sec. 3.4)
+      } else if (b.thermal == ThermalCondition::Neumann) {
+        if (b.numerics.neumann_scheme == NeumannScheme::LineSource) {
+          S = b.heat_flux;  // sigma = -alpha gamma_w = q (Sec. 3.5 step 5)
         } else {
           // sigma = alpha (dT/dn|- - gamma_w), gamma_w = -q/alpha, one-sided interior derivative
           // (Sec. 3.5 steps 2-3); with a = 0 this is (3 T^0 - 4 T^-1 + T^-2) / (2 h).
           const std::size_t p = b.probe_begin + kProbes * (l - b.begin);
           const Extrapolation& e = inner_extrapolation[&b - bodies_.data()];
           const double grad_in = e.slope[0] * p_T_[p] + e.slope[1] * p_T_[p + 1] + e.slope[2] * p_T_[p + 2];
-          S = alpha_ * grad_in + s.heat_flux;
+          S = alpha_ * grad_in + b.heat_flux;
         }
       }
       source_[l] = S;
@@ -219,13 +294,13 @@ void ImmersedBodies::thermalForcing(const Lattice& lattice) {
     op_.interpolate(work_b_.data(), p_a_.data(), 0, marker_count_);
     bool active = false;
     for (const Body& b : bodies_) {
-      if (b.spec.thermal != ThermalCondition::Dirichlet || b.spec.thermal_iterations <= it) continue;
+      if (b.thermal != ThermalCondition::Dirichlet || b.numerics.thermal_iterations <= it) continue;
       double slip = 0.0;
-      for (std::size_t l = b.begin; l < b.end; ++l) slip = std::max(slip, std::fabs(b.spec.temperature - p_a_[l]));
-      if (slip <= b.spec.thermal_tolerance) continue;
+      for (std::size_t l = b.begin; l < b.end; ++l) slip = std::max(slip, std::fabs(b.temperature - p_a_[l]));
+      if (slip <= b.numerics.thermal_tolerance) continue;
       active = true;
       for (std::size_t l = b.begin; l < b.end; ++l) {
-        source_[l] += 2.0 * (b.spec.temperature - p_a_[l]);
+        source_[l] += 2.0 * (b.temperature - p_a_[l]);
         spread_s_[l] = source_[l] * volume_[l];
       }
     }
@@ -285,7 +360,7 @@ void ImmersedBodies::velocityForcing(const Lattice& lattice) {
         slip = std::max(slip, (target_[l] - Eigen::Vector2d(p_a_[l], p_b_[l])).norm());
       b.diag.velocity_slip_max = slip;
       b.diag.forcing_iterations_used = used[bi];
-      if (it >= b.spec.forcing_iterations || slip <= b.spec.forcing_tolerance) continue;
+      if (it >= b.numerics.forcing_iterations || slip <= b.numerics.forcing_tolerance) continue;
       active = true;
       ++used[bi];
       for (std::size_t l = b.begin; l < b.end; ++l) {
@@ -308,8 +383,9 @@ void ImmersedBodies::velocityForcing(const Lattice& lattice) {
   }
 }
 
-void ImmersedBodies::afterStep(Lattice& lattice) {
+void ImmersedBodies::afterStep(StepContext& context) {
   if (bodies_.empty()) return;
+  Lattice& lattice = context.lattice;
   // Clear what we spread (the next predictor must not contain it).
   const std::vector<std::size_t>& nodes = op_.nodes();
   double* fx = lattice.forceX();
@@ -322,14 +398,15 @@ void ImmersedBodies::afterStep(Lattice& lattice) {
   }
   ++steps_;
   updateDiagnostics(lattice);
-  // Prescribed translation: X_c += U_c dt, then the markers and supports move with it.
-  bool moved = false;
-  for (Body& b : bodies_) {
-    if (!b.spec.moves()) continue;
-    b.spec.position += b.spec.velocity;
-    moved = true;
+  // What the fluid did to each body, for the state (and whoever moves free bodies next).
+  BodyState& state = context.bodies;
+  for (const Body& b : bodies_) {
+    const auto i = static_cast<std::size_t>(state.indexOf(b.id));
+    state.force[i] = b.diag.force;
+    state.torque[i] = b.diag.torque;
+    state.heat_rate[i] = b.diag.heat_rate;
+    state.surface_temperature[i] = b.diag.surface_temperature;
   }
-  if (moved) buildGeometry();
 }
 
 void ImmersedBodies::completeMoments(MacroFields& m) const {
@@ -350,14 +427,14 @@ void ImmersedBodies::updateDiagnostics(const Lattice& lattice) {
   std::vector<NodeMoments> inner;
   for (Body& b : bodies_) {
     BodyDiagnostics& d = b.diag;
-    const BodySpec& s = b.spec;
+    const BodyNumerics& s = b.numerics;
     // IB reaction on the body: -sum F_l dV_l and -sum r x F_l dV_l (physics.md Sec. 3.6).
     d.force_ib.setZero();
     d.torque_ib = 0.0;
     double heat = 0.0;
     for (std::size_t l = b.begin; l < b.end; ++l) {
       d.force_ib -= force_[l] * volume_[l];
-      d.torque_ib -= cross(points_[l] - s.position, force_[l]) * volume_[l];
+      d.torque_ib -= cross(points_[l] - b.pose.position, force_[l]) * volume_[l];
       heat += source_[l] * volume_[l];
     }
     d.force = d.force_ib;
@@ -365,7 +442,7 @@ void ImmersedBodies::updateDiagnostics(const Lattice& lattice) {
     d.heat_rate = spread_heat_ ? heat : 0.0;
     d.surface_heat_rate = d.heat_rate;
     // Fluid inside the body: F_hyd = F_IB + d/dt sum phi_s rho u (Kempe & Froehlich 2012, Sec. 3.6(b)).
-    if (b.internal && !b.inner_nodes.empty()) {
+    if (s.track_internal_fluid && !b.inner_nodes.empty()) {
       inner.resize(b.inner_nodes.size());
       lattice.gatherMoments(b.inner_nodes.data(), b.inner_nodes.size(), inner.data());
       Eigen::Vector2d P = Eigen::Vector2d::Zero();
@@ -387,45 +464,45 @@ void ImmersedBodies::updateDiagnostics(const Lattice& lattice) {
       b.have_previous = true;
     }
     const double U = s.reference_velocity;
-    d.cd = U != 0.0 ? d.force.x() / (0.5 * U * U * s.diameter) : kNaN;  // rho_ref = 1 (lattice)
-    d.cl = U != 0.0 ? d.force.y() / (0.5 * U * U * s.diameter) : kNaN;
+    d.cd = U != 0.0 ? d.force.x() / (0.5 * U * U * b.diameter) : kNaN;  // rho_ref = 1 (lattice)
+    d.cl = U != 0.0 ? d.force.y() / (0.5 * U * U * b.diameter) : kNaN;
 
-    if (!spread_heat_ || s.thermal == ThermalCondition::None) continue;
+    if (!spread_heat_ || b.thermal == ThermalCondition::None) continue;
     const std::size_t n = b.end - b.begin;
     double Tsum = 0.0, Nsum = 0.0, gsum = 0.0, gerr = 0.0, Tmax = -1e300, slip = 0.0;
-    const double dT_ref = s.temperature - s.reference_temperature;
-    d.gradient_prescribed = s.thermal == ThermalCondition::Neumann ? -s.heat_flux / alpha_ : 0.0;
+    const double dT_ref = b.temperature - s.reference_temperature;
+    d.gradient_prescribed = b.thermal == ThermalCondition::Neumann ? -b.heat_flux / alpha_ : 0.0;
     for (std::size_t l = b.begin; l < b.end; ++l) {
       double Tl = surface_T_[l];
       double grad = kNaN;
-      if (s.thermal == ThermalCondition::Neumann) {
+      if (b.thermal == ThermalCondition::Neumann) {
         // Fluid side: T_w and dT/dn|+ extrapolated from the probes beyond the smeared interface
         // (Sec. 3.5 steps 4 and 6).
         const std::size_t p = b.probe_begin + kProbes * (l - b.begin) + 3;
-        const Extrapolation e = sideExtrapolation(s, 1);
+        const Extrapolation e = sideExtrapolation(s, b.radius, 1);
         Tl = e.value[0] * surface_T_[p] + e.value[1] * surface_T_[p + 1] + e.value[2] * surface_T_[p + 2];
         grad = e.slope[0] * surface_T_[p] + e.slope[1] * surface_T_[p + 1] + e.slope[2] * surface_T_[p + 2];
       }
       Tsum += Tl;
       if (Tl > Tmax) {
         Tmax = Tl;
-        d.hottest_angle_deg = b.markers.angle[l - b.begin] * 180.0 / std::numbers::pi;
+        d.hottest_angle_deg = markerAngle(b, l - b.begin) * 180.0 / std::numbers::pi;
       }
-      if (s.thermal == ThermalCondition::Dirichlet) {
+      if (b.thermal == ThermalCondition::Dirichlet) {
         // Local Nu = q_l D / (k (T_w - T_inf)), q_l = S_l dV_l / ds, k = alpha (rho c_p = 1) (Sec. 3.4).
-        Nsum += source_[l] * volume_[l] / b.markers.arc * s.diameter / (alpha_ * dT_ref);
-        slip = std::max(slip, std::fabs(s.temperature - Tl));
+        Nsum += source_[l] * volume_[l] / b.shape.arc * b.diameter / (alpha_ * dT_ref);
+        slip = std::max(slip, std::fabs(b.temperature - Tl));
       } else {
         gsum += grad;
         gerr = std::max(gerr, std::fabs(grad - d.gradient_prescribed));
-        Nsum += s.heat_flux * s.diameter / (alpha_ * (Tl - s.reference_temperature));
+        Nsum += b.heat_flux * b.diameter / (alpha_ * (Tl - s.reference_temperature));
       }
     }
     d.surface_temperature = Tsum / n;
     d.nusselt = Nsum / n;
     d.temperature_slip_max = slip;
-    if (s.thermal == ThermalCondition::Neumann) {
-      d.nusselt_mean_temperature = s.heat_flux * s.diameter / (alpha_ * (d.surface_temperature - s.reference_temperature));
+    if (b.thermal == ThermalCondition::Neumann) {
+      d.nusselt_mean_temperature = b.heat_flux * b.diameter / (alpha_ * (d.surface_temperature - s.reference_temperature));
       d.gradient_achieved = gsum / n;
       d.gradient_error_max = gerr;
     } else {
@@ -434,32 +511,41 @@ void ImmersedBodies::updateDiagnostics(const Lattice& lattice) {
   }
 }
 
-std::vector<SurfacePoint> ImmersedBodies::surface(std::size_t bi) const {
-  const Body& b = bodies_[bi];
-  const BodySpec& s = b.spec;
+double ImmersedBodies::markerAngle(const Body& b, std::size_t k) const {
+  // Polar angle of X_l - X_c in [0, 2 pi): the shape's own angle turned with the body.
+  if (b.pose.angle == 0.0) return b.shape.angle[k];
+  const double a = std::fmod(b.shape.angle[k] + b.pose.angle, 2.0 * std::numbers::pi);
+  return a < 0.0 ? a + 2.0 * std::numbers::pi : a;
+}
+
+std::vector<SurfacePoint> ImmersedBodies::surface(int id) const {
+  const Body& b = body(id);
+  if (!laid_out_) return {};
+  const BodyNumerics& s = b.numerics;
   std::vector<SurfacePoint> out;
   for (std::size_t l = b.begin; l < b.end; ++l) {
     const std::size_t k = l - b.begin;
     SurfacePoint p;
-    p.angle_deg = b.markers.angle[k] * 180.0 / std::numbers::pi;
+    p.angle_deg = markerAngle(b, k) * 180.0 / std::numbers::pi;
     p.position = points_[l];
-    p.normal = b.markers.normal[k];
+    p.normal = b.pose.angle == 0.0 ? b.shape.normal[k]
+                                   : turned(b.shape.normal[k], std::cos(b.pose.angle), std::sin(b.pose.angle));
     p.force_density = force_[l];
-    if (spread_heat_ && s.thermal != ThermalCondition::None) {
-      p.heat_flux = source_[l] * volume_[l] / b.markers.arc;
+    if (spread_heat_ && b.thermal != ThermalCondition::None) {
+      p.heat_flux = source_[l] * volume_[l] / b.shape.arc;
       p.temperature = surface_T_[l];
-      if (s.thermal == ThermalCondition::Dirichlet) {
-        p.nusselt = p.heat_flux * s.diameter / (alpha_ * (s.temperature - s.reference_temperature));
+      if (b.thermal == ThermalCondition::Dirichlet) {
+        p.nusselt = p.heat_flux * b.diameter / (alpha_ * (b.temperature - s.reference_temperature));
         p.temperature_extrapolated = kNaN;
         p.gradient = kNaN;
       } else {
         const std::size_t q = b.probe_begin + kProbes * k + 3;
-        const Extrapolation e = sideExtrapolation(s, 1);
-        p.heat_flux = s.heat_flux;
+        const Extrapolation e = sideExtrapolation(s, b.radius, 1);
+        p.heat_flux = b.heat_flux;
         p.temperature_extrapolated =
             e.value[0] * surface_T_[q] + e.value[1] * surface_T_[q + 1] + e.value[2] * surface_T_[q + 2];
         p.gradient = e.slope[0] * surface_T_[q] + e.slope[1] * surface_T_[q + 1] + e.slope[2] * surface_T_[q + 2];
-        p.nusselt = s.heat_flux * s.diameter / (alpha_ * (p.temperature_extrapolated - s.reference_temperature));
+        p.nusselt = b.heat_flux * b.diameter / (alpha_ * (p.temperature_extrapolated - s.reference_temperature));
       }
     }
     out.push_back(p);
@@ -469,46 +555,38 @@ std::vector<SurfacePoint> ImmersedBodies::surface(std::size_t bi) const {
 
 void ImmersedBodies::diagnostics(const Lattice& lattice, std::map<std::string, double>& out) const {
   (void)lattice;
-  for (const Body& b : bodies_) {
-    const std::string k = b.spec.name + ".";
-    const BodyDiagnostics& d = b.diag;
-    out[k + "fx"] = d.force.x();
-    out[k + "fy"] = d.force.y();
-    out[k + "torque"] = d.torque;
-    if (b.spec.reference_velocity != 0.0) {
-      out[k + "cd"] = d.cd;
-      out[k + "cl"] = d.cl;
-    }
-    out[k + "velocity_slip"] = d.velocity_slip_max;
-    if (!spread_heat_ || b.spec.thermal == ThermalCondition::None) continue;
-    out[k + "heat_rate"] = d.heat_rate;
-    out[k + "nusselt"] = d.nusselt;
-    out[k + "surface_temperature"] = d.surface_temperature;
-    if (b.spec.thermal == ThermalCondition::Dirichlet) {
-      out[k + "temperature_slip"] = d.temperature_slip_max;
-    } else {
-      out[k + "nusselt_mean_temperature"] = d.nusselt_mean_temperature;
-      out[k + "gradient_prescribed"] = d.gradient_prescribed;
-      out[k + "gradient_achieved"] = d.gradient_achieved;
-      out[k + "gradient_error_max"] = d.gradient_error_max;
-      out[k + "hottest_angle_deg"] = d.hottest_angle_deg;
-    }
-  }
+  out["bodies.count"] = static_cast<double>(bodies_.size());
+  if (!spread_heat_) return;
+  double heat = 0.0;
+  for (const Body& b : bodies_) heat += b.diag.heat_rate;
+  out["bodies.heat_rate"] = heat;
 }
 
-void ImmersedBodies::fillSnapshot(Snapshot& snapshot) const {
-  for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    const Body& b = bodies_[i];
-    ParticleSnapshot p;
-    p.id = static_cast<int>(i);
-    p.position = b.spec.position;
-    p.velocity = b.spec.velocity;
-    p.angular_velocity = b.spec.angular_velocity;
-    p.radius = b.spec.radius();
-    p.temperature = b.spec.thermal == ThermalCondition::Dirichlet ? b.spec.temperature : b.diag.surface_temperature;
-    p.heat_rate = b.diag.heat_rate;
-    p.fixed = true;  // held or prescribed, not free
-    snapshot.particles.push_back(p);
+void ImmersedBodies::bodyFigures(int id, std::map<std::string, double>& out) const {
+  auto it = slot_of_.find(id);
+  if (it == slot_of_.end()) return;
+  const Body& b = bodies_[it->second];
+  const BodyDiagnostics& d = b.diag;
+  if (b.numerics.reference_velocity != 0.0) {
+    out["cd"] = d.cd;
+    out["cl"] = d.cl;
+  }
+  out["velocity_slip"] = d.velocity_slip_max;
+  out["forcing_iterations_used"] = d.forcing_iterations_used;
+  if (b.numerics.track_internal_fluid) {
+    out["fx_ib"] = d.force_ib.x();
+    out["fy_ib"] = d.force_ib.y();
+  }
+  if (!spread_heat_ || b.thermal == ThermalCondition::None) return;
+  out["nusselt"] = d.nusselt;
+  if (b.thermal == ThermalCondition::Dirichlet) {
+    out["temperature_slip"] = d.temperature_slip_max;
+  } else {
+    out["nusselt_mean_temperature"] = d.nusselt_mean_temperature;
+    out["gradient_prescribed"] = d.gradient_prescribed;
+    out["gradient_achieved"] = d.gradient_achieved;
+    out["gradient_error_max"] = d.gradient_error_max;
+    out["hottest_angle_deg"] = d.hottest_angle_deg;
   }
 }
 
@@ -520,11 +598,11 @@ void ImmersedBodies::writeFinalOutputs(const Lattice& lattice, const std::string
     const Body& b = bodies_[i];
     std::ostringstream os;
     os << std::setprecision(10);
-    os << "# body " << b.spec.name << ", thermal " << thermalConditionName(b.spec.thermal) << ", step " << steps_
+    os << "# body " << b.name << " (id " << b.id << "), thermal " << thermalConditionName(b.thermal) << ", step " << steps_
        << "; angle counter-clockwise from +x (180 = upstream side for flow along +x); lattice units\n";
     os << "marker,angle_deg,x,y,normal_x,normal_y,force_x,force_y,heat_flux,temperature,temperature_extrapolated,"
           "gradient_achieved,gradient_prescribed,nusselt\n";
-    const std::vector<SurfacePoint> pts = surface(i);
+    const std::vector<SurfacePoint> pts = surface(b.id);
     for (std::size_t k = 0; k < pts.size(); ++k) {
       const SurfacePoint& p = pts[k];
       os << k << ',' << p.angle_deg << ',' << p.position.x() << ',' << p.position.y() << ',' << p.normal.x() << ','
@@ -532,8 +610,122 @@ void ImmersedBodies::writeFinalOutputs(const Lattice& lattice, const std::string
          << p.temperature << ',' << p.temperature_extrapolated << ',' << p.gradient << ','
          << b.diag.gradient_prescribed << ',' << p.nusselt << '\n';
     }
-    writeFileAtomically(fs::path(out_dir) / (b.spec.name + "_surface.csv"), os.str());
+    writeFileAtomically(fs::path(out_dir) / (b.name + "_surface.csv"), os.str());
   }
+}
+
+}  // namespace thermosed::ibm
+
+namespace thermosed::ibm {
+
+namespace {
+
+constexpr const char* kSection = "immersed_bodies";
+constexpr std::uint32_t kVersion = 1;
+
+// Every double of a body's figures, in one fixed order (the stream's layout).
+template <class Diag, class Visit>
+void visitFigures(Diag& d, Visit&& v) {
+  v(d.force_ib.x()), v(d.force_ib.y()), v(d.force.x()), v(d.force.y()), v(d.torque_ib), v(d.torque);
+  v(d.cd), v(d.cl), v(d.heat_rate), v(d.surface_heat_rate), v(d.nusselt), v(d.nusselt_mean_temperature);
+  v(d.surface_temperature), v(d.gradient_prescribed), v(d.gradient_achieved), v(d.gradient_error_max);
+  v(d.hottest_angle_deg), v(d.velocity_slip_max), v(d.temperature_slip_max);
+}
+
+std::vector<double> flatten(const std::vector<Eigen::Vector2d>& v) {
+  std::vector<double> flat;
+  flat.reserve(2 * v.size());
+  for (const Eigen::Vector2d& p : v) flat.push_back(p.x()), flat.push_back(p.y());
+  return flat;
+}
+
+}  // namespace
+
+void ImmersedBodies::saveState(ByteWriter& out) const {
+  out.beginSection(kSection, kVersion);
+  out.write(static_cast<std::int64_t>(steps_));
+  out.write(heat_injected_);
+  out.write(alpha_);
+  out.write(spread_heat_);
+  out.write(laid_out_);
+  out.write(static_cast<std::uint64_t>(bodies_.size()));
+  for (const Body& b : bodies_) {
+    out.write(static_cast<std::int32_t>(b.id));
+    out.writeString(b.name);
+    out.write(b.thermal);
+    out.writeArray(std::vector<double>{b.radius, b.temperature, b.heat_flux, b.pose.position.x(), b.pose.position.y(),
+                                       b.pose.velocity.x(), b.pose.velocity.y(), b.pose.angle, b.pose.angular_velocity});
+    out.write(b.have_previous);
+    out.writeArray(std::vector<double>{b.momentum.x(), b.momentum.y(), b.angular_momentum, b.heat});
+    std::vector<double> figures;
+    visitFigures(b.diag, [&](double x) { figures.push_back(x); });
+    out.writeArray(figures);
+    out.write(static_cast<std::int32_t>(b.diag.forcing_iterations_used));
+  }
+  if (!laid_out_) return;
+  // What the next step does not recompute: the last forcing (figures, surface output) and the
+  // band fields completeMoments adds; the markers and supports follow from the poses.
+  out.writeArray(flatten(force_));
+  out.writeArray(source_);
+  out.writeArray(surface_T_);
+  out.writeArray(fx_b_);
+  out.writeArray(fy_b_);
+  out.writeArray(G_b_);
+}
+
+void ImmersedBodies::loadState(ByteReader& in) {
+  in.expectSection(kSection, kVersion);
+  steps_ = in.read<std::int64_t>();
+  heat_injected_ = in.read<double>();
+  alpha_ = in.read<double>();
+  spread_heat_ = in.read<bool>();
+  const bool laid_out = in.read<bool>();
+  const auto count = static_cast<std::size_t>(in.read<std::uint64_t>());
+  // The stream's bodies, in its order; bodies of this module that it lacks were removed.
+  std::vector<Body> loaded;
+  for (std::size_t k = 0; k < count; ++k) {
+    const int id = in.read<std::int32_t>();
+    auto it = slot_of_.find(id);
+    if (it == slot_of_.end())
+      throw std::runtime_error("immersed bodies state: the stream has body id " + std::to_string(id) +
+                               ", which this module was not built with");
+    Body b = bodies_[it->second];
+    b.name = in.readString();
+    b.thermal = in.read<ThermalCondition>();
+    double kin[9];
+    in.readInto(std::span<double>(kin));
+    b.radius = kin[0];
+    b.diameter = 2.0 * b.radius;
+    b.temperature = kin[1];
+    b.heat_flux = kin[2];
+    b.pose = {{kin[3], kin[4]}, {kin[5], kin[6]}, kin[7], kin[8]};
+    b.have_previous = in.read<bool>();
+    double inner[4];
+    in.readInto(std::span<double>(inner));
+    b.momentum = {inner[0], inner[1]};
+    b.angular_momentum = inner[2];
+    b.heat = inner[3];
+    const std::vector<double> figures = in.readVector<double>();
+    std::size_t f = 0;
+    visitFigures(b.diag, [&](double& x) { x = f < figures.size() ? figures[f] : 0.0, ++f; });
+    if (f != figures.size()) throw std::runtime_error("immersed bodies state: wrong number of body figures");
+    b.diag.forcing_iterations_used = in.read<std::int32_t>();
+    loaded.push_back(std::move(b));
+  }
+  bodies_ = std::move(loaded);
+  slot_of_.clear();
+  for (std::size_t i = 0; i < bodies_.size(); ++i) slot_of_[bodies_[i].id] = i;
+  laid_out_ = false;
+  if (!laid_out) return;
+  layOut();  // the markers and supports of the saved poses
+  std::vector<double> force(2 * force_.size());
+  in.readInto(std::span(force));
+  for (std::size_t l = 0; l < force_.size(); ++l) force_[l] = {force[2 * l], force[2 * l + 1]};
+  in.readInto(std::span(source_));
+  in.readInto(std::span(surface_T_));
+  in.readInto(std::span(fx_b_));
+  in.readInto(std::span(fy_b_));
+  in.readInto(std::span(G_b_));
 }
 
 }  // namespace thermosed::ibm

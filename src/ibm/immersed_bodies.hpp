@@ -3,24 +3,27 @@
 // (optionally multi-direct forcing), and a Dirichlet or Neumann thermal condition by a
 // spread heat source (physics.md Sec. 2.9 steps 1-3 and 6, Sec. 3.3-3.6). Lattice units.
 //
-// Integrator's use:
-//   ImmersedBodies ibm(bodies, config);   // bodies: std::vector<BodySpec>, config: the LatticeConfig
-//   ibm.requireFields(config);            // before Lattice::create(config)
-//   every step: ibm.beforeCollision(lat); lat.advance(1); ibm.afterStep(lat);
-// A case with no [[body]] should not construct the module at all (then it costs nothing).
+// The body state (position, velocity, angle, thermal condition and imposed values) is the
+// Simulation's BodyState; the module keeps only the numerics of each body and its own
+// bookkeeping, by body id, and writes back force, torque, heat_rate and surface_temperature
+// after every step. Use:
+//   BodyState state;  auto bodies = addImmersedBodies(specs, config, state);  // ibm/immersed_body_setup.hpp
+//   Simulation sim(setup, {std::make_unique<ImmersedBodies>(bodies, config)}, state);
+// (ibm/ibm_scene.hpp does this in one call). A case with no [[body]] should not construct
+// the module at all (then it costs nothing).
 //
-// Per step: the fields this module spread last step are zeroed at its band nodes in
-// afterStep, so beforeCollision gathers the predictor u*, T* (physics.md Sec. 2.9 step 1),
-// computes marker forces and heat sources from them and adds their spread to the lattice's
-// force and heat-source fields, which the collision then applies. It also sets the lattice's
-// field-row window (Lattice::setFieldRows) to the rows of its band, so the rest of the
-// domain runs the kernel without the fields: another module spreading into the same fields
-// would have to widen that window.
+// Markers: each body's markers (and Neumann probes) are kept as offsets from its centre at
+// angle 0; when the state's position or angle of a body has changed since the last step,
+// they are placed by translation and rotation and only the transfer operator's supports
+// (which depend on the lattice nodes) are rebuilt. A body removed from the state stops
+// spreading at the next step. Each body may use its own delta kernel.
+//
 #include <Eigen/Core>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "ibm/body_numerics.hpp"
 #include "ibm/body_spec.hpp"
 #include "ibm/markers.hpp"
 #include "ibm/transfer.hpp"
@@ -69,35 +72,57 @@ struct SurfacePoint {
 
 class ImmersedBodies final : public SimulationModule {
  public:
-  ImmersedBodies(std::vector<BodySpec> bodies, const LatticeConfig& config);
+  ImmersedBodies(std::vector<ImmersedBody> bodies, const LatticeConfig& config);
 
   std::string name() const override { return "immersed_bodies"; }
-  void requireFields(LatticeConfig& config) const override;
-  void beforeCollision(Lattice& lattice) override;
-  void afterStep(Lattice& lattice) override;
+  void requireFields(LatticeConfig& config, const BodyState& state) const override;
+  void beforeCollision(StepContext& context) override;
+  void afterStep(StepContext& context) override;
   // The last step's spread force and heat source, at the band nodes (one step old).
   void completeMoments(MacroFields& m) const override;
+  // "bodies.count" and, with heat, "bodies.heat_rate" (the sum over the bodies).
   void diagnostics(const Lattice& lattice, std::map<std::string, double>& out) const override;
-  void fillSnapshot(Snapshot& snapshot) const override;
+  // cd, cl, velocity_slip, nusselt, temperature_slip or the Neumann gradients ... of body `id`.
+  void bodyFigures(int id, std::map<std::string, double>& out) const override;
   // Writes "<out_dir>/<body name>_surface.csv" (local values against the angle) per body.
   void writeFinalOutputs(const Lattice& lattice, const std::string& out_dir) const override;
+  void saveState(ByteWriter& out) const override;
+  void loadState(ByteReader& in) override;
 
   std::size_t bodyCount() const { return bodies_.size(); }
-  const BodySpec& spec(std::size_t b) const { return bodies_[b].spec; }
-  const BodyDiagnostics& bodyDiagnostics(std::size_t b) const { return bodies_[b].diag; }
-  std::vector<SurfacePoint> surface(std::size_t b) const;
+  bool hasBody(int id) const { return slot_of_.count(id) != 0; }
+  // By body id; std::out_of_range for a body the module does not have.
+  const BodyNumerics& numerics(int id) const { return body(id).numerics; }
+  const BodyDiagnostics& bodyDiagnostics(int id) const { return body(id).diag; }
+  // The markers as placed for the last step (empty before the first step).
+  std::vector<SurfacePoint> surface(int id) const;
   // Heat spread into the fluid since the start, sum over steps and nodes of G [T dx^2].
   double heatInjected() const { return heat_injected_; }
   // Number of lattice nodes the module touches per step.
   std::size_t bandSize() const { return op_.bandSize(); }
+  // Times the transfer operator's supports were built (once, plus once per step with motion).
+  long supportBuilds() const { return support_builds_; }
 
  private:
+  // Where a body was placed for a step: markers and supports follow these.
+  struct Pose {
+    Eigen::Vector2d position = Eigen::Vector2d::Zero(), velocity = Eigen::Vector2d::Zero();
+    double angle = 0.0, angular_velocity = 0.0;
+    bool operator==(const Pose&) const = default;
+  };
   struct Body {
-    BodySpec spec;
-    CircleMarkers markers;
+    int id = -1;
+    BodyNumerics numerics;
+    // From the body state when first placed (they fix the marker layout).
+    std::string name;
+    ThermalCondition thermal = ThermalCondition::None;
+    double radius = 0.0, diameter = 0.0;
+    // From the body state every step.
+    double temperature = 0.0, heat_flux = 0.0;
+    Pose pose;
+    CircleMarkers shape;             // offsets and normals about the centre at angle 0
     std::size_t begin = 0, end = 0;  // global marker range
-    std::size_t probe_begin = 0;     // Neumann: first probe point (4 per marker: -2h, -h, +h, +2h)
-    bool internal = false;           // tracks the momentum and heat of the fluid inside
+    std::size_t probe_begin = 0;     // Neumann: first probe point (kProbes per marker)
     std::vector<std::size_t> inner_nodes;
     std::vector<double> inner_fraction;
     std::vector<Eigen::Vector2d> inner_offset;
@@ -107,26 +132,37 @@ class ImmersedBodies final : public SimulationModule {
     BodyDiagnostics diag;
   };
 
-  void buildGeometry();
+  const Body& body(int id) const;
+  // Follows the body state: drops removed bodies, lays out the points the first time, moves
+  // the markers of bodies whose pose changed and rebuilds the supports if any did.
+  void followState(const BodyState& state);
+  void layOut();
+  void placeMarkers(Body& body);
+  void setTargets(const Body& body);
+  void buildSupports();
   void buildInterior(Body& body) const;
   void thermalForcing(const Lattice& lattice);
   void velocityForcing(const Lattice& lattice);
   void updateDiagnostics(const Lattice& lattice);
+  double markerAngle(const Body& body, std::size_t k) const;
 
   std::vector<Body> bodies_;
+  std::map<int, std::size_t> slot_of_;  // body id -> index in bodies_
+  bool laid_out_ = false;
   GridInfo grid_;
   int band_rows_[2] = {0, 0};  // interior rows [first, last + 1) of the band
   bool thermal_lattice_ = false, any_thermal_body_ = false;
   int max_forcing_iterations_ = 1, max_thermal_iterations_ = 1;
   double alpha_ = 0.0;  // thermal diffusivity of the last step [dx^2/dt]
 
-  // Global marker arrays (all bodies), then probe points.
+  // Global marker arrays (all bodies), then probe points, each with its body's kernel.
   std::vector<Eigen::Vector2d> points_;
+  std::vector<DeltaKernel> point_kernel_;
   std::size_t marker_count_ = 0;
   std::vector<double> volume_;          // dV_l
   std::vector<Eigen::Vector2d> target_; // U_l
-  std::vector<int> body_of_;
   TransferOperator op_;
+  long support_builds_ = 0;
 
   // Band fields.
   std::vector<NodeMoments> moments_;

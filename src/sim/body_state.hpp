@@ -6,6 +6,7 @@
 // the immersed boundary the hydrodynamic force, torque and heat rate; a DEM module the
 // contact forces and the new positions. Lattice units (node spacing 1, one step = 1).
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -14,6 +15,9 @@
 #include <vector>
 
 namespace thermosed {
+
+class ByteWriter;
+class ByteReader;
 
 enum class BodyMotion : std::uint8_t {
   Fixed,       // held in place
@@ -25,7 +29,8 @@ enum class ThermalCondition : std::uint8_t { None, Dirichlet, Neumann };
 
 // One body's initial values (what add() takes).
 struct BodyInit {
-  int id = -1;  // -1: the next free id
+  int id = -1;       // -1: the next free id
+  std::string name;  // label in bodies.csv; empty: "body<id>"
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
   double angle = 0.0, angular_velocity = 0.0;  // [rad], [rad per step], counter-clockwise
@@ -39,8 +44,10 @@ struct BodyInit {
 
 class BodyState {
  public:
-  // Kinematics.
+  // Identity.
   std::vector<int> id;
+  std::vector<std::string> name;
+  // Kinematics.
   std::vector<Eigen::Vector2d> position, velocity;
   std::vector<double> angle, angular_velocity;
   // Shape and material.
@@ -64,6 +71,7 @@ class BodyState {
     next_id_ = std::max(next_id_, new_id + 1);
     index_[new_id] = size();
     id.push_back(new_id);
+    name.push_back(b.name.empty() ? "body" + std::to_string(new_id) : b.name);
     position.push_back(b.position);
     velocity.push_back(b.velocity);
     angle.push_back(b.angle);
@@ -96,13 +104,19 @@ class BodyState {
       v[static_cast<std::size_t>(i)] = v[last];
       v.pop_back();
     };
-    moveLast(id), moveLast(position), moveLast(velocity), moveLast(angle), moveLast(angular_velocity);
+    moveLast(id), moveLast(name), moveLast(position), moveLast(velocity), moveLast(angle), moveLast(angular_velocity);
     moveLast(radius), moveLast(density), moveLast(motion), moveLast(thermal), moveLast(temperature);
     moveLast(heat_flux), moveLast(force), moveLast(torque), moveLast(heat_rate), moveLast(surface_temperature);
     index_.erase(body_id);
     if (static_cast<std::size_t>(i) < size()) index_[id[static_cast<std::size_t>(i)]] = static_cast<std::size_t>(i);
     return true;
   }
+
+  // Every body, its id map and the next free id, in section "body_state" (util/byte_stream.hpp).
+  // loadState replaces this state entirely; it throws std::runtime_error on a bad stream and
+  // then leaves this state as it was.
+  void saveState(ByteWriter& out) const;
+  void loadState(ByteReader& in);
 
  private:
   std::unordered_map<int, std::size_t> index_;

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/body_motion.hpp"
 #include "sim/field_diagnostics.hpp"
+#include "util/byte_stream.hpp"
 
 namespace thermosed {
 
@@ -11,7 +13,7 @@ Simulation::Simulation(SimulationSetup setup, std::vector<std::unique_ptr<Simula
                        BodyState bodies)
     : setup_(std::move(setup)), modules_(std::move(modules)), bodies_(std::move(bodies)) {
   LatticeConfig cfg = setup_.lattice;
-  for (const auto& m : modules_) m->requireFields(cfg);
+  for (const auto& m : modules_) m->requireFields(cfg, bodies_);
   lattice_ = Lattice::create(cfg);
   if (setup_.initial)
     lattice_->initialize(setup_.initial);
@@ -20,9 +22,10 @@ Simulation::Simulation(SimulationSetup setup, std::vector<std::unique_ptr<Simula
 }
 
 void Simulation::step(PhaseTimes* times) {
+  StepContext context{*lattice_, bodies_};
   for (auto& m : modules_) {
     PhaseTimes::Scope t(times, m->name());
-    m->beforeCollision(*lattice_);
+    m->beforeCollision(context);
   }
   {
     PhaseTimes::Scope t(times, "lattice");
@@ -30,8 +33,51 @@ void Simulation::step(PhaseTimes* times) {
   }
   for (auto& m : modules_) {
     PhaseTimes::Scope t(times, m->name());
-    m->afterStep(*lattice_);
+    m->afterStep(context);
   }
+  if (!bodies_.empty()) {
+    PhaseTimes::Scope t(times, "body_motion");
+    advancePrescribedMotion(bodies_);
+  }
+}
+
+namespace {
+constexpr const char* kSection = "simulation";
+constexpr std::uint32_t kVersion = 1;
+}  // namespace
+
+void Simulation::saveState(ByteWriter& out) const {
+  out.beginSection(kSection, kVersion);
+  out.write(static_cast<std::uint64_t>(modules_.size()));
+  for (const auto& m : modules_) out.writeString(m->name());
+  lattice_->saveState(out);
+  bodies_.saveState(out);
+  for (const auto& m : modules_) m->saveState(out);
+}
+
+void Simulation::loadState(ByteReader& in) {
+  in.expectSection(kSection, kVersion);
+  const auto count = in.read<std::uint64_t>();
+  if (count != modules_.size())
+    throw std::runtime_error("simulation state: the stream has " + std::to_string(count) + " modules, this simulation " +
+                             std::to_string(modules_.size()));
+  for (const auto& m : modules_) {
+    const std::string theirs = in.readString();
+    if (theirs != m->name())
+      throw std::runtime_error("simulation state: the stream has module '" + theirs + "' where this simulation has '" +
+                               m->name() + "'");
+  }
+  lattice_->loadState(in);
+  bodies_.loadState(in);
+  for (const auto& m : modules_) m->loadState(in);
+  trajectories_.clear();
+  previous_ = MacroFields{};
+}
+
+std::map<std::string, double> Simulation::bodyFigures(int id) const {
+  std::map<std::string, double> out;
+  for (const auto& m : modules_) m->bodyFigures(id, out);
+  return out;
 }
 
 std::shared_ptr<Snapshot> Simulation::reusableSnapshot() const {
@@ -96,6 +142,7 @@ std::shared_ptr<Snapshot> Simulation::snapshot(const SnapshotRequest& request) c
   hand_over(m.temperature, snap->temperature, request.temperature);
   hand_over(m.vorticity, snap->vorticity, request.vorticity);
   if (request.particles) {
+    fillParticles(*snap);
     for (const auto& mod : modules_) mod->fillSnapshot(*snap);
     if (request.trajectory_length > 0) {
       // Trajectories are sampled at snapshot times, kept to the requested length, by id.
@@ -109,6 +156,25 @@ std::shared_ptr<Snapshot> Simulation::snapshot(const SnapshotRequest& request) c
     }
   }
   return snap;
+}
+
+void Simulation::fillParticles(Snapshot& snap) const {
+  const BodyState& b = bodies_;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    ParticleSnapshot p;
+    p.id = b.id[i];
+    p.position = b.position[i];
+    p.velocity = b.velocity[i];
+    p.angular_velocity = b.angular_velocity[i];
+    p.radius = b.radius[i];
+    // The imposed value where there is one; else what the coupling measured (0 before any).
+    p.temperature = b.thermal[i] == ThermalCondition::Dirichlet ? b.temperature[i]
+                    : b.thermal[i] == ThermalCondition::Neumann ? b.surface_temperature[i]
+                                                                : 0.0;
+    p.heat_rate = b.heat_rate[i];
+    p.fixed = b.motion[i] != BodyMotion::Free;
+    snap.particles.push_back(p);
+  }
 }
 
 std::map<std::string, double> Simulation::diagnostics() const {

@@ -12,6 +12,7 @@
 #include "sim/body_state.hpp"
 #include "sim/module.hpp"
 #include "sim/snapshot.hpp"
+#include "util/byte_stream.hpp"
 #include "util/phase_times.hpp"
 
 namespace thermosed {
@@ -39,8 +40,9 @@ class Simulation {
   explicit Simulation(SimulationSetup setup, std::vector<std::unique_ptr<SimulationModule>> modules = {},
                       BodyState bodies = {});
 
-  // One time step: every module's beforeCollision, the lattice, every module's afterStep.
-  // With `times`, each part is timed under its name ("lattice", or the module's name).
+  // One time step: every module's beforeCollision, the lattice, every module's afterStep,
+  // then the prescribed motion of the bodies (sim/body_motion.hpp). With `times`, each part
+  // is timed under its name ("lattice", the module's name, "body_motion").
   void step(PhaseTimes* times = nullptr);
   long stepsDone() const { return lattice_->stepsDone(); }
   double time() const { return static_cast<double>(stepsDone()) * setup_.dt; }
@@ -50,6 +52,8 @@ class Simulation {
   std::shared_ptr<Snapshot> snapshot(const SnapshotRequest& request) const;
   // Named diagnostics of the whole system (flow, heat, every module).
   std::map<std::string, double> diagnostics() const;
+  // Every module's figures of body `id` (bodies.csv columns beyond the body state's own).
+  std::map<std::string, double> bodyFigures(int id) const;
   // Non-finite values or lattice Mach above `max_mach`: where it happened and the probable cause.
   HealthReport checkHealth(double max_mach) const;
   // Largest relative change of velocity (and temperature) since the previous call (steady-state test).
@@ -63,9 +67,19 @@ class Simulation {
   const BodyState& bodies() const { return bodies_; }
   BodyState& bodies() { return bodies_; }
 
+  // The state a restart needs, each part in its own section: a "simulation" header naming
+  // the modules, the lattice, the body state, then every module in order. A Simulation
+  // built from the same setup and modules that loads the stream continues bit-identically.
+  // loadState throws std::runtime_error on a stream of another set-up (then the state is
+  // unspecified). Not saved: what only observes the run (trajectories, the steady-state
+  // reference of relativeChangeSinceLastCall).
+  void saveState(ByteWriter& out) const;
+  void loadState(ByteReader& in);
+
  private:
   std::map<std::string, double> diagnosticsFrom(const MacroFields& m) const;
   std::shared_ptr<Snapshot> reusableSnapshot() const;
+  void fillParticles(Snapshot& snapshot) const;
 
   SimulationSetup setup_;
   std::vector<std::unique_ptr<SimulationModule>> modules_;

@@ -141,6 +141,11 @@ TEST(IbmModule, CompletedMomentsCarryTheHalfForceTheLatticeMomentsMiss) {
   b.forcing_iterations = b.thermal_iterations = 10;
   b.reference_velocity = 0.032;
   IbmScene scene = makeIbmScene(cfg, {b});
+  // Spinning about a held axis: the wall moves at omega x r but the markers stay (a circle looks
+  // the same at every angle). The interface is then steady, so the field one step after the
+  // module measured its slips is the same field; with the markers turning 0.032 nodes a step the
+  // completed T lags them by about 12%.
+  scene.state().motion[0] = BodyMotion::Fixed;
   scene.step(1500);
   const ImmersedBodies& ibm = *scene.bodies;
   Lattice* lat = &scene.lattice();
@@ -149,12 +154,14 @@ TEST(IbmModule, CompletedMomentsCarryTheHalfForceTheLatticeMomentsMiss) {
   done = raw;
   ibm.completeMoments(done);
   // Largest |u - omega x r| and |T - T_w|, interpolated with the 4-point cosine kernel at the
-  // 51 markers' angles (pi D / 51 ~ 1 node apart).
+  // 51 markers (pi D / 51 ~ 1 node apart), where the module placed them.
+  const std::vector<SurfacePoint> markers = ibm.surface(0);
+  ASSERT_EQ(markers.size(), 51u);
   auto surfaceSlip = [&](const MacroFields& m) {
     double du = 0.0, dT = 0.0;
-    for (int k = 0; k < 51; ++k) {
-      const double a = 2.0 * M_PI * k / 51.0, X = b.position.x() + 8.0 * std::cos(a),
-                   Y = b.position.y() + 8.0 * std::sin(a);
+    for (const SurfacePoint& pt : markers) {
+      const double X = pt.position.x(), Y = pt.position.y();
+      const Eigen::Vector2d r = pt.position - b.position;
       double ux = 0.0, uy = 0.0, T = 0.0;
       for (int y = static_cast<int>(Y) - 2; y <= static_cast<int>(Y) + 3; ++y)
         for (int x = static_cast<int>(X) - 2; x <= static_cast<int>(X) + 3; ++x) {
@@ -163,7 +170,7 @@ TEST(IbmModule, CompletedMomentsCarryTheHalfForceTheLatticeMomentsMiss) {
           uy += w * m.uy[m.index(x, y)];
           T += w * m.temperature[m.index(x, y)];
         }
-      du = std::max(du, std::hypot(ux + 0.032 * std::sin(a), uy - 0.032 * std::cos(a)));
+      du = std::max(du, std::hypot(ux + 0.004 * r.y(), uy - 0.004 * r.x()));
       dT = std::max(dT, std::fabs(T - 1.0));
     }
     return std::pair{du, dT};
@@ -197,18 +204,27 @@ TEST(IbmModule, DiagnosticsSnapshotAndSurfaceCsv) {
   scene.step(5);
   const ImmersedBodies& ibm = *scene.bodies;
   Lattice* lat = &scene.lattice();
-  std::map<std::string, double> d;
+  // System-wide figures in diagnostics.csv, the body's own in its bodies.csv row.
+  std::map<std::string, double> d, figures;
   ibm.diagnostics(*lat, d);
-  for (const char* k : {"disc.fx", "disc.fy", "disc.torque", "disc.heat_rate", "disc.nusselt",
-                        "disc.surface_temperature", "disc.gradient_prescribed", "disc.gradient_achieved"})
-    EXPECT_TRUE(d.count(k)) << k;
+  EXPECT_EQ(d.at("bodies.count"), 1.0);
+  EXPECT_TRUE(d.count("bodies.heat_rate"));
+  for (const auto& [name, v] : d) EXPECT_EQ(name.rfind("disc.", 0), std::string::npos) << name;
+  ibm.bodyFigures(0, figures);
+  for (const char* k : {"velocity_slip", "nusselt", "gradient_prescribed", "gradient_achieved", "hottest_angle_deg"})
+    EXPECT_TRUE(figures.count(k)) << k;
+  // What the module wrote back into the body state is its own figure of the body, exactly.
+  const BodyState& state = scene.state();
+  EXPECT_EQ(state.heat_rate[0], ibm.bodyDiagnostics(0).heat_rate);
+  EXPECT_EQ(state.force[0], ibm.bodyDiagnostics(0).force);
   // Neumann line source (Sec. 3.5 step 5): the heat given per step is the prescribed flux
   // times the perimeter, exactly.
   EXPECT_NEAR(ibm.bodyDiagnostics(0).heat_rate, 0.01 * M_PI * 16, 1e-9);
-  Snapshot snap;
-  ibm.fillSnapshot(snap);
-  ASSERT_EQ(snap.particles.size(), 1u);
-  EXPECT_DOUBLE_EQ(snap.particles[0].radius, 8.0);
+  SnapshotRequest request;
+  request.particles = true;
+  const std::shared_ptr<Snapshot> snap = scene.sim->snapshot(request);
+  ASSERT_EQ(snap->particles.size(), 1u);
+  EXPECT_DOUBLE_EQ(snap->particles[0].radius, 8.0);
   const auto dir = std::filesystem::temp_directory_path() / "thermosed_ibm_test";
   ibm.writeFinalOutputs(*lat, dir.string());
   std::ifstream f(dir / "disc_surface.csv");
@@ -219,7 +235,7 @@ TEST(IbmModule, DiagnosticsSnapshotAndSurfaceCsv) {
   // A scene without bodies asks for no fields.
   LatticeConfig bare;
   ImmersedBodies none({}, bare);
-  none.requireFields(bare);
+  none.requireFields(bare, BodyState{});
   EXPECT_FALSE(bare.external_force_field);
 }
 
