@@ -9,6 +9,7 @@
 #include "coupling/features.hpp"
 #include "coupling/simulation_from_case.hpp"
 #include "input/case_file.hpp"
+#include "output/body_log.hpp"
 #include "output/diagnostics_log.hpp"
 #include "output/vtk_export.hpp"
 #include "runner/progress.hpp"
@@ -45,6 +46,7 @@ struct CaseRun::Impl {
   std::unique_ptr<Run> run;
   std::unique_ptr<VtkSeriesWriter> fields;
   std::unique_ptr<DiagnosticsLog> log;
+  std::unique_ptr<BodyLog> body_log;
   std::unique_ptr<Progress> progress;
   SnapshotRequest field_request, render_request;
 
@@ -74,8 +76,20 @@ struct CaseRun::Impl {
     fields = std::make_unique<VtkSeriesWriter>(out_dir, VtkExportOptions::fromOutputSpec(spec.output, spec.name));
     field_request = fields->request();
     log = std::make_unique<DiagnosticsLog>(out_dir / "diagnostics.csv");
+    body_log = std::make_unique<BodyLog>(out_dir / "bodies.csv");
     run = std::make_unique<Run>(*sim);
     addSteps();
+  }
+
+  // A row of diagnostics.csv and one row per body of bodies.csv.
+  void sampleDiagnostics() {
+    last_good_diagnostics = sim->diagnostics();
+    log->add(sim->stepsDone(), sim->time(), last_good_diagnostics);
+    const BodyState& bodies = sim->bodies();
+    std::vector<std::map<std::string, double>> figures;
+    figures.reserve(bodies.size());
+    for (int id : bodies.id) figures.push_back(sim->bodyFigures(id));
+    body_log->add(sim->stepsDone(), sim->time(), bodies, figures);
   }
 
   bool outputDue(long n) const { return spec.output.every > 0 && n % spec.output.every == 0; }
@@ -129,8 +143,7 @@ struct CaseRun::Impl {
     });
     if (spec.output.diagnostics_every > 0)
       run->addStep("diagnostics", spec.output.diagnostics_every, [this](Run&) {
-        last_good_diagnostics = sim->diagnostics();
-        log->add(sim->stepsDone(), sim->time(), last_good_diagnostics);
+        sampleDiagnostics();
         return StepOutcome{};
       });
     run->addStep(
@@ -160,8 +173,7 @@ struct CaseRun::Impl {
     auto previous_handler = std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
 
-    last_good_diagnostics = sim->diagnostics();
-    log->add(0, 0.0, last_good_diagnostics);
+    sampleDiagnostics();
     if (spec.output.every > 0 || frame_every > 0) writeOutputs(spec.output.every > 0, frame_every > 0);
     const long nodes = static_cast<long>(setup.lattice.nx) * setup.lattice.ny;
     progress = std::make_unique<Progress>(total_steps, nodes, options.quiet);
@@ -181,8 +193,10 @@ struct CaseRun::Impl {
     std::signal(SIGTERM, SIG_DFL);
 
     if (!diverged && !checkHealth().stop) {
-      last_good_diagnostics = sim->diagnostics();
-      if (log->lastStep() != sim->stepsDone()) log->add(sim->stepsDone(), sim->time(), last_good_diagnostics);
+      if (log->lastStep() != sim->stepsDone())
+        sampleDiagnostics();
+      else
+        last_good_diagnostics = sim->diagnostics();
       // The final state is always written, whatever the schedule.
       if (last_field_step != sim->stepsDone()) {
         std::shared_ptr<const Snapshot> snap = sim->snapshot(field_request);
