@@ -135,6 +135,8 @@ void ImmersedBodies::layOut() {
   std::size_t markers = 0;
   for (Body& b : bodies_) {
     b.shape = circleMarkers(Eigen::Vector2d::Zero(), b.radius, b.numerics.marker_spacing, b.numerics.fluid_inside);
+    b.direction.resize(b.shape.size());
+    for (std::size_t k = 0; k < b.shape.size(); ++k) b.direction[k] = {std::cos(b.shape.angle[k]), std::sin(b.shape.angle[k])};
     b.begin = markers;
     markers += b.shape.size();
     b.end = markers;
@@ -174,13 +176,15 @@ void ImmersedBodies::layOut() {
 
 void ImmersedBodies::placeMarkers(Body& b) {
   // X_l = X_c + R(theta) r_l, n_l = R(theta) n0_l: a rigid motion of the shape (physics.md Sec. 3.1).
-  // At theta = 0 the offsets are added unturned, as circleMarkers would place them.
   const bool turn = b.pose.angle != 0.0;
   const double c = std::cos(b.pose.angle), s = std::sin(b.pose.angle);
+  // Written X_c + R u_l, as circleMarkers writes it, so that a body at angle 0 gets the very
+  // markers a fresh build would (the compiler may fuse the multiply-add; R u_l stored and added
+  // would round differently).
   const Eigen::Vector2d X = b.pose.position;
   for (std::size_t k = 0; k < b.shape.size(); ++k) {
-    const Eigen::Vector2d r = turn ? turned(b.shape.position[k], c, s) : b.shape.position[k];
-    points_[b.begin + k] = X + r;
+    const Eigen::Vector2d u = turn ? turned(b.direction[k], c, s) : b.direction[k];
+    points_[b.begin + k] = X + b.radius * u;
   }
   if (b.thermal != ThermalCondition::Neumann) return;
   for (std::size_t k = 0; k < b.shape.size(); ++k) {

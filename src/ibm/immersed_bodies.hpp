@@ -120,7 +120,8 @@ class ImmersedBodies final : public SimulationModule {
     // From the body state every step.
     double temperature = 0.0, heat_flux = 0.0;
     Pose pose;
-    CircleMarkers shape;             // offsets and normals about the centre at angle 0
+    CircleMarkers shape;             // the markers about the centre at angle 0
+    std::vector<Eigen::Vector2d> direction;  // unit X_l - X_c at angle 0: the offsets are R times these
     std::size_t begin = 0, end = 0;  // global marker range
     std::size_t probe_begin = 0;     // Neumann: first probe point (kProbes per marker)
     std::vector<std::size_t> inner_nodes;

@@ -15,6 +15,7 @@
 
 #include "coupling/features.hpp"
 #include "ibm/ibm_scene.hpp"
+#include "ibm/markers.hpp"
 #include "ibm/transfer.hpp"
 #include "input/case_file.hpp"
 #include "input/units.hpp"
@@ -113,6 +114,12 @@ TEST(BodyMotion, FixedBodyBuildsItsSupportsOnce) {
   scene.step(20);
   EXPECT_EQ(scene.bodies->supportBuilds(), 1);
   EXPECT_EQ(scene.state().position[0], b.position);  // exactly where it was put
+  // Bit for bit the markers circleMarkers builds there (tolerance 0): a held body's numbers, and
+  // so every validation figure, must not change with the move to offsets.
+  const CircleMarkers fresh = circleMarkers(b.position, 6.0, 1.0, false);
+  const std::vector<SurfacePoint> pts = scene.bodies->surface(0);
+  ASSERT_EQ(pts.size(), fresh.size());
+  for (std::size_t l = 0; l < pts.size(); ++l) EXPECT_EQ(pts[l].position, fresh.position[l]) << "marker " << l;
 }
 
 TEST(PerBodyKernel, EachPointHasItsKernelsPartitionOfUnityAndSecondMoment) {
