@@ -18,6 +18,13 @@
 // (which depend on the lattice nodes) are rebuilt. A body removed from the state stops
 // spreading at the next step. Each body may use its own delta kernel.
 //
+// Per step: the fields this module spread last step are zeroed at its band nodes in
+// afterStep, so beforeCollision gathers the predictor u*, T* (physics.md Sec. 2.9 step 1),
+// computes marker forces and heat sources from them and adds their spread to the lattice's
+// force and heat-source fields, which the collision then applies. It also sets the lattice's
+// field-row window (Lattice::setFieldRows) to the rows of its band, so the rest of the
+// domain runs the kernel without the fields: another module spreading into the same fields
+// would have to widen that window.
 #include <Eigen/Core>
 #include <map>
 #include <string>
