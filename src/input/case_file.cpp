@@ -772,6 +772,7 @@ void parseOutputTable(TableReader& t, CaseSpec& spec) {
     o.fields.push_back("temperature");
   t.readChoice("format", o.format, {"vti", "vtu"});
   t.readNonNegative("diagnostics_every", o.diagnostics_every);
+  t.readNonNegative("particles_every", o.particles_every);
 }
 
 void parseRenderTable(TableReader& t, CaseSpec& spec) {
@@ -912,6 +913,7 @@ void outputJson(const CaseSpec& s, Json& j) {
   o["fields"] = strings(s.output.fields);
   o["format"] = s.output.format;
   o["diagnostics_every"] = s.output.diagnostics_every;
+  o["particles_every"] = s.output.particles_every > 0 ? s.output.particles_every : s.output.diagnostics_every;
 }
 
 void renderJson(const CaseSpec& s, Json& j) {

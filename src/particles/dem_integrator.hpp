@@ -68,6 +68,7 @@ class DemIntegrator {
   const ContactLaw& law() const { return law_; }
   const DemDomain& domain() const { return domain_; }
   const TangentialHistory& history() const { return history_; }
+  TangentialHistory& history() { return history_; }  // restarts load it
   // Contact force and torque on each disc at the end of the last advance().
   std::span<const Eigen::Vector2d> contactForce() const { return loads_.force; }
   std::span<const double> contactTorque() const { return loads_.torque; }

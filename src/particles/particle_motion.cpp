@@ -5,6 +5,7 @@
 
 #include "particles/contact_timing.hpp"
 #include "particles/overlap_guard.hpp"
+#include "util/byte_stream.hpp"
 
 namespace thermosed::particles {
 
@@ -58,6 +59,20 @@ void ParticleMotion::advance(BodyState& bodies) {
     bodies.angular_velocity[i] = discs_.angular_velocity[k];
     bodies.angle[i] = discs_.angle[k];
   }
+}
+
+void ParticleMotion::save(ByteWriter& out) const {
+  out.write(static_cast<std::int64_t>(steps_));
+  out.write(static_cast<std::int32_t>(substeps_));
+  out.writeString(violation_);
+  dem_.history().save(out);
+}
+
+void ParticleMotion::load(ByteReader& in) {
+  steps_ = static_cast<long>(in.read<std::int64_t>());
+  substeps_ = in.read<std::int32_t>();
+  violation_ = in.readString();
+  dem_.history().load(in);
 }
 
 }  // namespace thermosed::particles

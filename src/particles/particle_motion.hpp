@@ -42,6 +42,9 @@ class ParticleMotion {
   // smaller radius; probable cause: ...", empty while none happened.
   const std::string& violation() const { return violation_; }
   long stepsDone() const { return steps_; }
+  // The step count, sub-steps, first violation and every tangential spring.
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
 
  private:
   ParticleMotionConfig config_;

@@ -8,6 +8,11 @@
 
 #include "particles/dem_domain.hpp"
 
+namespace thermosed {
+class ByteWriter;
+class ByteReader;
+}  // namespace thermosed
+
 namespace thermosed::particles {
 
 class TangentialHistory {
@@ -23,6 +28,9 @@ class TangentialHistory {
   // The stored value, or nullptr when the contact has none (read-only, for tests/output).
   const double* findPair(long lower_id, long higher_id) const;
   const double* findWall(long id, Wall w) const;
+  // Every spring and the sweep counter (restarts continue the contacts exactly).
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
 
  private:
   struct Key {

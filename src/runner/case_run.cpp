@@ -12,6 +12,7 @@
 #include "input/case_file.hpp"
 #include "output/body_log.hpp"
 #include "output/diagnostics_log.hpp"
+#include "output/particle_series.hpp"
 #include "output/vtk_export.hpp"
 #include "runner/progress.hpp"
 #include "runner/run_summary.hpp"
@@ -47,6 +48,7 @@ struct CaseRun::Impl {
   std::unique_ptr<Run> run;
   std::unique_ptr<VtkSeriesWriter> fields;
   std::unique_ptr<DiagnosticsLog> log;
+  std::unique_ptr<ParticleSeries> particle_series;  // only when the case has free particles
   std::unique_ptr<BodyLog> body_log;
   std::unique_ptr<Progress> progress;
   SnapshotRequest field_request, render_request;
@@ -78,11 +80,24 @@ struct CaseRun::Impl {
     field_request = fields->request();
     log = std::make_unique<DiagnosticsLog>(out_dir / "diagnostics.csv");
     body_log = std::make_unique<BodyLog>(out_dir / "bodies.csv");
+    const auto& motion = sim->bodies().motion;
+    if (std::find(motion.begin(), motion.end(), BodyMotion::Free) != motion.end())
+      particle_series = std::make_unique<ParticleSeries>(out_dir / "particles.csv");
     run = std::make_unique<Run>(*sim);
     addSteps();
   }
 
   // A row of diagnostics.csv and one row per body of bodies.csv.
+  int particlesEvery() const {
+    return spec.output.particles_every > 0 ? spec.output.particles_every : spec.output.diagnostics_every;
+  }
+
+  void sampleParticles() {
+    SnapshotRequest request;  // particles only: no pass over the lattice
+    request.particles = true;
+    particle_series->add(*sim->snapshot(request));
+  }
+
   void sampleDiagnostics() {
     last_good_diagnostics = sim->diagnostics();
     log->add(sim->stepsDone(), sim->time(), last_good_diagnostics);
@@ -139,7 +154,14 @@ struct CaseRun::Impl {
     run->addStep("health", 1, [this, check_every](Run&) {
       const long n = sim->stepsDone();
       const bool frame_due = frame_every > 0 && n % frame_every == 0;
-      if (n % check_every != 0 && !outputDue(n) && !diagnosticsDue(n) && !frame_due) return StepOutcome{};
+      if (n % check_every != 0 && !outputDue(n) && !diagnosticsDue(n) && !frame_due) {
+        // A module failure (an overlap) stops the run at once, before another step moves on.
+        if (std::string f = sim->moduleFailure(); !f.empty()) {
+          diverged_message = f;
+          return StepOutcome::stopWith("diverged", f);
+        }
+        return StepOutcome{};
+      }
       return checkHealth();
     });
     if (spec.output.diagnostics_every > 0)
@@ -147,6 +169,12 @@ struct CaseRun::Impl {
         sampleDiagnostics();
         return StepOutcome{};
       });
+    if (particle_series && particlesEvery() > 0)
+      run->addStep("particles_csv", particlesEvery(), [this](Run&) {
+        PhaseTimes::Scope t(&run->times(), "output");
+        sampleParticles();
+        return StepOutcome{};
+      }, /*timed=*/false);
     run->addStep(
         "output_schedule", 1,
         [this](Run&) {
@@ -178,6 +206,7 @@ struct CaseRun::Impl {
     // accounts for every second of the run.
     const auto t0 = std::chrono::steady_clock::now();
     sampleDiagnostics();
+    if (particle_series) sampleParticles();
     if (spec.output.every > 0 || frame_every > 0) writeOutputs(spec.output.every > 0, frame_every > 0);
     const long nodes = static_cast<long>(setup.lattice.nx) * setup.lattice.ny;
     progress = std::make_unique<Progress>(total_steps, nodes, options.quiet);

@@ -30,6 +30,9 @@ class SimulationModule {
  public:
   virtual ~SimulationModule() = default;
   virtual std::string name() const = 0;
+  // Non-empty when the module's physics can no longer go on (e.g. two particles pushed into
+  // each other): where, when and the likely cause. The run stops with it like a divergence.
+  virtual std::string failure() const { return {}; }
   // Which optional lattice fields this module needs for these bodies (called before the
   // lattice exists).
   virtual void requireFields(LatticeConfig& config, const BodyState& bodies) const {

@@ -125,10 +125,12 @@ std::shared_ptr<Snapshot> Simulation::snapshot(const SnapshotRequest& request) c
   m.uy.swap(snap->uy);
   m.temperature.swap(snap->temperature);
   m.vorticity.swap(snap->vorticity);
-  // Vorticity after the modules' half-force is in, when there are modules.
-  lattice_->computeMoments(m, request.vorticity && modules_.empty());
+  // Vorticity after the modules' half-force is in, when there are modules. A request for
+  // particles only (particles.csv) needs no pass over the lattice at all.
+  const bool lattice_pass = request.any_field() || request.diagnostics;
+  if (lattice_pass) lattice_->computeMoments(m, request.vorticity && modules_.empty());
   if (request.diagnostics) snap->diagnostics = diagnosticsFrom(m);
-  if (!modules_.empty()) {
+  if (lattice_pass && !modules_.empty()) {
     for (const auto& mod : modules_) mod->completeMoments(m);
     if (request.vorticity) computeVorticity(m);
   }
@@ -210,8 +212,19 @@ std::string relaxationCause(const LatticeConfig& cfg) {
 
 }  // namespace
 
+std::string Simulation::moduleFailure() const {
+  for (const auto& m : modules_)
+    if (std::string f = m->failure(); !f.empty()) return m->name() + ": " + f;
+  return {};
+}
+
 HealthReport Simulation::checkHealth(double max_mach) const {
   HealthReport h;
+  if (std::string f = moduleFailure(); !f.empty()) {
+    h.ok = false;
+    h.message = f;
+    return h;
+  }
   MacroFields m;
   lattice_->computeMoments(m);
   const LatticeConfig& cfg = lattice_->config();

@@ -56,6 +56,9 @@ class Simulation {
   std::map<std::string, double> bodyFigures(int id) const;
   // Non-finite values or lattice Mach above `max_mach`: where it happened and the probable cause.
   HealthReport checkHealth(double max_mach) const;
+  // The first module failure ("contacts: step 120: discs 3 and 7 overlap ..."), or empty;
+  // cheap, so that a run can look after every step.
+  std::string moduleFailure() const;
   // Largest relative change of velocity (and temperature) since the previous call (steady-state test).
   double relativeChangeSinceLastCall();
 

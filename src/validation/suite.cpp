@@ -1,6 +1,7 @@
 #include "validation/check.hpp"
 #include "validation/ibm_checks.hpp"
 #include "validation/lbm_checks.hpp"
+#include "validation/particle_checks.hpp"
 
 namespace thermosed {
 
@@ -14,6 +15,7 @@ std::vector<CheckGroup> allCheckGroups() {
        naturalConvectionChecks},
   };
   for (CheckGroup& g : ibmCheckGroups()) groups.push_back(std::move(g));  // issue #3, src/validation/ibm_checks.cpp
+  for (CheckGroup& g : particleCheckGroups()) groups.push_back(std::move(g));  // src/validation/particle_checks.cpp
   return groups;
 }
 

@@ -1,11 +1,16 @@
 #pragma once
-// Files for tests: a scratch folder removed afterwards, and a whole file read as text.
+// Files for tests: a scratch folder removed afterwards, a whole file read as text, and a
+// run of the thermosed program (THERMOSED_BINARY, set by tests/CMakeLists.txt) into it.
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cstdlib>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace thermosed::testing_files {
 
@@ -40,6 +45,32 @@ inline std::string readFile(const std::filesystem::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+inline std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct RunResult {
+  int status = -1;
+  std::string out, err;
+};
+
+// Runs `thermosed run <case> --out <dir>/o <extra...>`, capturing stdout and stderr.
+inline RunResult runThermosed(const TempDir& dir, const std::filesystem::path& case_file,
+                              const std::vector<std::string>& extra = {}) {
+  std::string cmd = shellQuote(THERMOSED_BINARY) + " run " + shellQuote(case_file.string()) + " --out " +
+                    shellQuote((dir.path() / "o").string());
+  for (const auto& a : extra) cmd += " " + shellQuote(a);
+  cmd += " >" + shellQuote((dir.path() / "stdout").string()) + " 2>" + shellQuote((dir.path() / "stderr").string());
+  const int raw = std::system(cmd.c_str());
+  RunResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = readFile(dir.path() / "stdout");
+  r.err = readFile(dir.path() / "stderr");
+  return r;
 }
 
 }  // namespace thermosed::testing_files

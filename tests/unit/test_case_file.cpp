@@ -26,34 +26,11 @@ using namespace thermosed;
 namespace fs = std::filesystem;
 using thermosed::testing_files::readFile;
 using thermosed::testing_files::TempDir;
+using thermosed::testing_files::runThermosed;
+using thermosed::testing_files::RunResult;
 
 namespace {
 
-
-std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs `thermosed run <case> --out <dir>/o <extra...>`.
-Result runThermosed(const TempDir& dir, const fs::path& case_file, const std::vector<std::string>& extra = {}) {
-  std::string cmd = shellQuote(THERMOSED_BINARY) + " run " + shellQuote(case_file.string()) + " --out " +
-                    shellQuote((dir.path() / "o").string());
-  for (const auto& a : extra) cmd += " " + shellQuote(a);
-  cmd += " >" + shellQuote((dir.path() / "stdout").string()) + " 2>" + shellQuote((dir.path() / "stderr").string());
-  const int raw = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = readFile(dir.path() / "stdout");
-  r.err = readFile(dir.path() / "stderr");
-  return r;
-}
 
 // A small valid case; line numbers matter to the tests below (line 1 is "[case]").
 const char* kValidCase =
@@ -84,7 +61,7 @@ void expectRejected(const std::string& text, const std::vector<std::string>& ext
                     const std::string& location) {
   TempDir dir;
   const fs::path file = dir.write("case.toml", text);
-  const Result r = runThermosed(dir, file, extra);
+  const RunResult r = runThermosed(dir, file, extra);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find(key), std::string::npos) << "stderr: " << r.err;
   EXPECT_NE(r.err.find(location), std::string::npos) << "stderr: " << r.err;
@@ -111,7 +88,7 @@ TEST(CaseFileErrors, WrongTypeNamesKeyAndLine) {
 TEST(CaseFileErrors, MissingFile) {
   // An unreadable case is a case error too (exit 2), and names the path it tried.
   TempDir dir;
-  const Result r = runThermosed(dir, dir.path() / "no-such-case.toml");
+  const RunResult r = runThermosed(dir, dir.path() / "no-such-case.toml");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("no-such-case.toml"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.path() / "o"));
@@ -271,7 +248,7 @@ TEST(CaseSet, OverrideThroughTheProgram) {
   // End to end: the override reaches summary.json's `case` object.
   TempDir dir;
   const fs::path file = dir.write("case.toml", kValidCase);
-  const Result r = runThermosed(dir, file, {"--set", "domain.nx=12", "--steps", "3", "--quiet"});
+  const RunResult r = runThermosed(dir, file, {"--set", "domain.nx=12", "--steps", "3", "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string summary = readFile(dir.path() / "o" / "summary.json");
   EXPECT_NE(summary.find("\"nx\": 12"), std::string::npos) << summary;
@@ -282,7 +259,7 @@ TEST(RunProfile, SummaryHoldsTheTimeSplitOfTheNamedSteps) {
   // under "other". Each second is counted once, so the shares add up to 1.
   TempDir dir;
   const fs::path file = dir.write("case.toml", kValidCase);
-  const Result r = runThermosed(dir, file, {"--steps", "400", "--quiet", "--profile", "--set", "output.every=100"});
+  const RunResult r = runThermosed(dir, file, {"--steps", "400", "--quiet", "--profile", "--set", "output.every=100"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("time per step"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("lattice"), std::string::npos) << r.err;

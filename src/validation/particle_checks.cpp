@@ -1,0 +1,110 @@
+#include "validation/particle_checks.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "coupling/features.hpp"
+#include "coupling/simulation_from_case.hpp"
+#include "input/case_file.hpp"
+#include "input/units.hpp"
+
+namespace thermosed {
+
+namespace validation {
+
+namespace {
+
+// A closed channel W = 8 d wide and 512 nodes high with one free disc on the centre line,
+// in lattice units (nu = 1/6); the scene of cases/settling-disc-stokes.toml.
+std::string channelCase(int d, double density_ratio, double gravity, double y0) {
+  const int W = 8 * d;
+  std::ostringstream os;
+  os << "[case]\nname = \"particle-check\"\n[domain]\nnx = " << W << "\nny = 512\n"
+     << "[fluid]\nunits = \"lattice\"\ntau = 1.0\n"
+     << "[particles]\ndiameter = " << d << "\ndensity_ratio = " << density_ratio << "\ngravity = [0.0, " << gravity
+     << "]\n[[particle]]\nposition = [" << 0.5 * (W - 1) << ", " << y0 << "]\n";
+  return os.str();
+}
+
+std::unique_ptr<Simulation> buildScene(const std::string& text) {
+  const CaseSpec spec = parseCaseText(text, "particle-check", {}, caseSchema());
+  return buildSimulation(spec, convertUnits(spec));
+}
+
+// The free disc's index in the body state (the only body).
+std::size_t theDisc(const Simulation&) { return 0; }
+
+}  // namespace
+
+std::vector<CheckResult> particleRestChecks(const ValidationContext& ctx) {
+  (void)ctx;
+  // physics.md Sec. 6.6: a free disc with no net weight in fluid at rest stays at rest to
+  // round-off, at the density ratio where explicit coupling is most fragile (1.01).
+  auto sim = buildScene(channelCase(16, 1.01, 0.0, 256.0));
+  double umax = 0.0, drift = 0.0;
+  const Eigen::Vector2d x0 = sim->bodies().position[theDisc(*sim)];
+  for (int n = 0; n < 3000; ++n) {
+    sim->step();
+    umax = std::max(umax, sim->bodies().velocity[theDisc(*sim)].norm());
+  }
+  drift = (sim->bodies().position[theDisc(*sim)] - x0).norm();
+  return {
+      makeCheck("particle.rest.max_velocity", umax, 0.0, 1e-13,
+                "physics.md Sec. 6.6: a free disc (rho_s/rho_f = 1.01, g = 0) in fluid at rest stays at rest; "
+                "d = 16 in a closed 128 x 512 channel, 3000 steps",
+                CheckResult::Kind::Below),
+      makeCheck("particle.rest.drift", drift, 0.0, 1e-10, "the same disc: distance moved [nodes]",
+                CheckResult::Kind::Below),
+  };
+}
+
+std::vector<CheckResult> particleStokesChecks(const ValidationContext& ctx) {
+  // Terminal velocity of a disc centred between two walls at Re << 1 (physics.md Sec. 5.4):
+  // the drag per unit length is F = 4 pi mu U / (ln W* - 0.9157 + 1.7244 W*^-2 - 1.7302 W*^-4
+  // + 2.4056 W*^-6 - 4.5913 W*^-8), W* = W/d (Faxen; Happel & Brenner 1965), so
+  // U = (rho_s - rho_f) g a^2 (ln W* - 0.9157 + ...) / (4 mu). physics.md writes this factor as
+  // "K" with K^-1 = (...), which would put it the wrong way up: U must grow with ln W*.
+  const int d = ctx.quick ? 16 : 24;
+  const double Wstar = 8.0, a = 0.5 * d, mu = 1.0 / 6.0;
+  const double series = std::log(Wstar) - 0.9157 + 1.7244 / std::pow(Wstar, 2) - 1.7302 / std::pow(Wstar, 4) +
+                        2.4056 / std::pow(Wstar, 6) - 4.5913 / std::pow(Wstar, 8);
+  // (rho_s/rho_f - 1) g chosen for Re_p = U d / nu = 0.1.
+  const double target_u = 0.1 * mu / d;
+  const double dg = target_u * 4.0 * mu / (a * a * series);
+  std::vector<CheckResult> out;
+  for (double ratio : {1.5, 1.01}) {
+    auto sim = buildScene(channelCase(d, ratio, -dg / (ratio - 1.0), 330.0));
+    const long steps = ctx.quick ? 20000 : 40000;
+    // Terminal velocity: the mean over the last quarter of the run (the plateau; the
+    // disturbance needs ~W^2 / (10 nu) steps to reach the walls).
+    double sum = 0.0;
+    long n = 0;
+    for (long s = 1; s <= steps; ++s) {
+      sim->step();
+      if (s > 3 * steps / 4) sum += -sim->bodies().velocity[theDisc(*sim)].y(), ++n;
+    }
+    const double U = sum / n, U_ref = dg * a * a * series / (4.0 * mu);
+    std::ostringstream src;
+    src << "physics.md Sec. 5.4 (Faxen; Happel & Brenner 1965): U = (rho_s - rho_f) g a^2 (ln W* - 0.9157 + ...)"
+        << " / (4 mu), W* = 8, d = " << d << ", Re_p = " << U * d / mu << ", rho_s/rho_f = " << ratio << ", "
+        << steps << " steps; the diffuse interface acts ~0.35 node larger in radius (first order in 1/d: -3.9% "
+        << "at d = 16, -2.4% at d = 24)";
+    std::ostringstream name;
+    name << "particle.stokes.terminal_velocity.ratio_" << ratio;
+    out.push_back(makeCheck(name.str(), U, U_ref, 0.03, src.str()));
+  }
+  return out;
+}
+
+}  // namespace validation
+
+std::vector<CheckGroup> particleCheckGroups() {
+  using namespace validation;
+  return {
+      {"particle-rest", "a free disc (rho_s/rho_f = 1.01) in fluid at rest stays at rest", particleRestChecks},
+      {"particle-stokes", "disc settling between two walls at Re_p = 0.1: wall-corrected Stokes terminal velocity",
+       particleStokesChecks},
+  };
+}
+
+}  // namespace thermosed

@@ -1,0 +1,16 @@
+#pragma once
+// `thermosed validate` groups of moving particles (LBM-IBM-DEM), physics.md Sec. 5.4 and 6.6.
+#include <vector>
+
+#include "validation/check.hpp"
+
+namespace thermosed {
+
+std::vector<CheckGroup> particleCheckGroups();
+
+namespace validation {
+std::vector<CheckResult> particleRestChecks(const ValidationContext& ctx);
+std::vector<CheckResult> particleStokesChecks(const ValidationContext& ctx);
+}  // namespace validation
+
+}  // namespace thermosed

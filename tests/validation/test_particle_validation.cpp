@@ -1,0 +1,26 @@
+// Moving-particle validation (ctest -L validation): each test runs one `thermosed validate`
+// group of src/validation/particle_checks.cpp (reference, tolerance and source stated there)
+// and requires every check to pass.
+#include <gtest/gtest.h>
+
+#include "validation/particle_checks.hpp"
+
+using namespace thermosed;
+
+namespace {
+void runGroup(const std::string& name) {
+  ValidationContext ctx;
+  ctx.out_dir = "particle_validation_out";
+  for (const CheckGroup& g : particleCheckGroups()) {
+    if (g.name != name) continue;
+    for (const CheckResult& c : g.run(ctx))
+      EXPECT_TRUE(c.passed()) << c.name << " = " << c.value << ", reference " << c.reference << ", tolerance "
+                              << c.tolerance << " (" << c.source << ")";
+    return;
+  }
+  FAIL() << "no check group " << name;
+}
+}  // namespace
+
+TEST(ParticleValidation, DiscAtRestStaysAtRest) { runGroup("particle-rest"); }
+TEST(ParticleValidation, WallCorrectedStokesTerminalVelocity) { runGroup("particle-stokes"); }
