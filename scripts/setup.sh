@@ -45,6 +45,9 @@ install_missing() {
 }
 
 build() {
+  # With ccache installed (CMakeLists.txt uses it), paths relative to the checkout make the
+  # cache serve every clone of the repository.
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(pwd)}"
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
   cmake --build build -j "$(nproc)"
 }
