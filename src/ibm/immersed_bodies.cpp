@@ -406,7 +406,9 @@ void ImmersedBodies::afterStep(StepContext& context) {
     const auto i = static_cast<std::size_t>(state.indexOf(b.id));
     state.force[i] = b.diag.force;
     state.torque[i] = b.diag.torque;
-    state.heat_rate[i] = b.diag.heat_rate;
+    // The heat that crosses the surface: what was spread minus what warmed the fluid inside
+    // the body (the same for a body without internal tracking; Sec. 3.6(b)).
+    state.heat_rate[i] = b.diag.surface_heat_rate;
     state.surface_temperature[i] = b.diag.surface_temperature;
   }
 }

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "lattice_boxes.hpp"
 #include "coupling/features.hpp"
 #include "ibm/ibm_scene.hpp"
 #include "ibm/markers.hpp"
@@ -28,16 +29,7 @@ using namespace thermosed::ibm;
 
 namespace {
 
-LatticeConfig periodicThermalBox(int nx, int ny) {
-  LatticeConfig cfg;
-  cfg.nx = nx;
-  cfg.ny = ny;
-  cfg.tau_f = 0.8;
-  cfg.thermal = true;
-  cfg.tau_g = 0.8;
-  cfg.boundaries.setPeriodicAll();
-  return cfg;
-}
+using testing_boxes::periodicThermalBox;
 
 // A disc moving diagonally and spinning, hot (Dirichlet) or with a Neumann flux.
 BodySpec movingDisc(ThermalCondition thermal) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "lattice_boxes.hpp"
 #include "ibm/body_case_table.hpp"
 #include "ibm/ibm_scene.hpp"
 #include "coupling/features.hpp"
@@ -38,17 +39,7 @@ TEST(IbmModule, HeatBalanceOfDirichletBodyInClosedAdiabaticBox) {
 
 namespace {
 
-// A periodic thermal box, tau_f = tau_g = 0.8.
-LatticeConfig periodicThermalBox(int nx, int ny) {
-  LatticeConfig cfg;
-  cfg.nx = nx;
-  cfg.ny = ny;
-  cfg.tau_f = 0.8;
-  cfg.thermal = true;
-  cfg.tau_g = 0.8;
-  cfg.boundaries.setPeriodicAll();
-  return cfg;
-}
+using testing_boxes::periodicThermalBox;
 
 // Uniform flow through a periodic box past a fixed body; returns the body's diagnostics.
 BodyDiagnostics periodicFlow(int forcing_iterations, int thermal_iterations, int steps) {
