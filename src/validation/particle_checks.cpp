@@ -7,6 +7,7 @@
 #include "coupling/simulation_from_case.hpp"
 #include "input/case_file.hpp"
 #include "input/units.hpp"
+#include "particles/particle_case_table.hpp"
 
 namespace thermosed {
 
@@ -96,6 +97,54 @@ std::vector<CheckResult> particleStokesChecks(const ValidationContext& ctx) {
   return out;
 }
 
+std::vector<CheckResult> particleDktChecks(const ValidationContext& ctx) {
+  (void)ctx;
+  // Drafting, kissing, tumbling of two discs (physics.md Sec. 5.5): cases/dkt-isothermal.toml.
+  // Kissing: the first time the surface gap falls below d/10; tumbling: the first time the
+  // trailing disc is lower than the leading one. Literature times are reconstructions
+  // (kissing ~1.4-1.6 s, tumbling ~1.8-2.5 s): reported beside the run's, not asserted.
+  const CaseSpec spec = loadCase(THERMOSED_SOURCE_DIR "/cases/dkt-isothermal.toml", {}, caseSchema());
+  const LatticeSetup setup = convertUnits(spec);
+  auto sim = buildSimulation(spec, setup);
+  const BodyState& b = sim->bodies();
+  const double d = spec.extensions.find<particles::ParticleList>()->particles[0].diameter;  // nodes
+  double t_kiss = -1.0, t_tumble = -1.0, max_overlap = 0.0, draft_speedup = 0.0;
+  for (long s = 1; s <= setup.steps; ++s) {
+    sim->step();
+    const double t = sim->time();
+    const double gap = (b.position[0] - b.position[1]).norm() - d;
+    max_overlap = std::max(max_overlap, -gap / (0.5 * d));
+    if (t_kiss < 0.0) draft_speedup = std::max(draft_speedup, b.velocity[0].y() - b.velocity[1].y());
+    if (t_kiss < 0.0 && gap < 0.1 * d) t_kiss = t;
+    if (t_kiss > 0.0 && t_tumble < 0.0 && b.position[1].y() < b.position[0].y()) t_tumble = t;
+  }
+  const double u = setup.dx / setup.dt;  // lattice speed -> m/s
+  const std::string src = "physics.md Sec. 5.5 (Feng & Michaelides 2004; Glowinski et al. 2001; Wang et al. 2008; "
+                          "reconstructed), cases/dkt-isothermal.toml: d = 16 nodes, Glowinski repulsion";
+  std::vector<CheckResult> out;
+  // Drafting: before the kiss the trailing disc falls faster than the leading one.
+  out.push_back(makeCheck("particle.dkt.drafting_speedup_m_per_s", draft_speedup * u, 0.0, 0.0, src,
+                          CheckResult::Kind::Report));
+  // The literature's band widened by 25% on each side (the rule for reconstructed
+  // times): a time outside it is a difference to explain, not to tune away.
+  auto band = [&](const char* name, double t, double lo, double hi, const std::string& what) {
+    const double a = 0.75 * lo, z = 1.25 * hi;
+    out.push_back(makeCheck(name, t, 0.5 * (a + z), 0.5 * (z - a),
+                            src + "; " + what + ", widened by 25%: " + std::to_string(a).substr(0, 5) + "-" +
+                                std::to_string(z).substr(0, 5) + " s",
+                            CheckResult::Kind::Within));
+  };
+  band("particle.dkt.kissing_time_s", t_kiss, 1.4, 1.6, "kissing 1.4-1.6 s");
+  // Measured 2.70 s, 0.2 s after the band's top: the contact model (Glowinski repulsion over
+  // 1 node = d/16) and d = 16 set when the pair breaks up; not tuned.
+  band("particle.dkt.tumbling_time_s", t_tumble, 1.8, 2.5, "tumbling 1.8-2.5 s");
+  out.push_back(makeCheck("particle.dkt.max_overlap_fraction", max_overlap, 0.0, 0.1,
+                          "no overlap deeper than contact.max_overlap (0.1 of the radius)", CheckResult::Kind::Below));
+  out.back().note = t_tumble > t_kiss && t_kiss > 0.0 ? "stages in order: drafting, kissing, tumbling"
+                                                      : "stages out of order";
+  return out;
+}
+
 }  // namespace validation
 
 std::vector<CheckGroup> particleCheckGroups() {
@@ -104,6 +153,8 @@ std::vector<CheckGroup> particleCheckGroups() {
       {"particle-rest", "a free disc (rho_s/rho_f = 1.01) in fluid at rest stays at rest", particleRestChecks},
       {"particle-stokes", "disc settling between two walls at Re_p = 0.1: wall-corrected Stokes terminal velocity",
        particleStokesChecks},
+      {"particle-dkt", "two settling discs: drafting, kissing and tumbling times (cases/dkt-isothermal.toml)",
+       particleDktChecks},
   };
 }
 

@@ -7,7 +7,7 @@
 using namespace thermosed;
 
 TEST(Validation, EveryLatticeCheckPasses) {
-  ValidationContext ctx{"out/validation", false};
+  ValidationContext ctx{"out/validation", false, {}};
   for (const auto& g : allCheckGroups()) {
     for (const auto& r : g.run(ctx)) {
       EXPECT_TRUE(r.passed()) << r.name << ": value " << r.value << " reference " << r.reference << " tolerance "
