@@ -72,8 +72,8 @@ int runCli(int argc, char** argv) {
   BenchOptions bench;
   std::string bench_size;
   auto* bench_cmd = app.add_subcommand("bench", "measure performance");
-  bench_cmd->add_option("what", bench.what, "lbm, render, slowdown or ibm")
-      ->check(CLI::IsMember({"lbm", "render", "slowdown", "ibm"}))
+  bench_cmd->add_option("what", bench.what, "lbm, render, slowdown, ibm or particles")
+      ->check(CLI::IsMember({"lbm", "render", "slowdown", "ibm", "particles"}))
       ->capture_default_str();
   bench_cmd->add_flag("--json", bench.json, "print the results as JSON");
   bench_cmd->add_option("--size", bench_size, "lattice size NXxNY (default: per benchmark)")

@@ -5,6 +5,7 @@
 
 #include "bench/bench_command.hpp"
 #include "bench/ibm_bench.hpp"
+#include "bench/particle_bench.hpp"
 #include "bench/bench_lbm.hpp"
 #ifdef THERMOSED_WITH_RENDER
 #include "bench/bench_slowdown.hpp"
@@ -16,6 +17,7 @@ namespace thermosed {
 int benchCommand(const BenchOptions& options) {
   if (options.what == "lbm") return benchLbm(options);
   if (options.what == "ibm") return ibm::benchIbm(options.json, options.seconds);
+  if (options.what == "particles") return benchParticles(options.json, options.seconds);
 #ifdef THERMOSED_WITH_RENDER
   if (options.what == "render") return benchRender(options.json);
   if (options.what == "slowdown") {
@@ -28,7 +30,7 @@ int benchCommand(const BenchOptions& options) {
     return benchSlowdown(s);
   }
 #endif
-  std::cerr << "bench: unknown benchmark '" << options.what << "' (known: lbm, ibm"
+  std::cerr << "bench: unknown benchmark '" << options.what << "' (known: lbm, ibm, particles"
 #ifdef THERMOSED_WITH_RENDER
             << ", render, slowdown"
 #endif
