@@ -261,7 +261,7 @@ void ImmersedBodies::beforeCollision(StepContext& context) {
   velocityForcing(lattice);
 }
 
-void ImmersedBodies::thermalForcing(const Lattice& lattice) {
+void ImmersedBodies::thermalForcing(Lattice& lattice) {
   const std::size_t nb = op_.bandSize(), np = points_.size();
   alpha_ = (lattice.config().tau_g - 0.5) / 3.0;  // alpha = c_s^2 (tau_g - 1/2) (physics.md Sec. 2.3)
   op_.interpolate(T_b_.data(), p_T_.data());  // T* at markers and probes
@@ -313,7 +313,7 @@ void ImmersedBodies::thermalForcing(const Lattice& lattice) {
   for (std::size_t s = 0; s < nb; ++s) work_b_[s] = T_b_[s] + 0.5 * G_b_[s];
   op_.interpolate(work_b_.data(), surface_T_.data(), 0, np);
 
-  double* heat = const_cast<Lattice&>(lattice).heatSource();
+  double* heat = lattice.heatSource();
   const std::vector<std::size_t>& nodes = op_.nodes();
   double injected = 0.0;
   for (std::size_t s = 0; s < nb; ++s) {
@@ -333,7 +333,7 @@ void ImmersedBodies::thermalForcing(const Lattice& lattice) {
   }
 }
 
-void ImmersedBodies::velocityForcing(const Lattice& lattice) {
+void ImmersedBodies::velocityForcing(Lattice& lattice) {
   const std::size_t nb = op_.bandSize(), M = marker_count_;
   op_.interpolate(rho_b_.data(), p_rho_.data(), 0, M);
   op_.interpolate(ux_b_.data(), p_a_.data(), 0, M);
@@ -375,9 +375,8 @@ void ImmersedBodies::velocityForcing(const Lattice& lattice) {
     op_.spread(spread_x_.data(), fx_b_.data());
     op_.spread(spread_y_.data(), fy_b_.data());
   }
-  Lattice& lat = const_cast<Lattice&>(lattice);
-  double* fx = lat.forceX();
-  double* fy = lat.forceY();
+  double* fx = lattice.forceX();
+  double* fy = lattice.forceY();
   const std::vector<std::size_t>& nodes = op_.nodes();
   for (std::size_t s = 0; s < nb; ++s) {
     fx[nodes[s]] += fx_b_[s];

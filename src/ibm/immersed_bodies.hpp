@@ -149,8 +149,8 @@ class ImmersedBodies final : public SimulationModule {
   void setTargets(const Body& body);
   void buildSupports();
   void buildInterior(Body& body) const;
-  void thermalForcing(const Lattice& lattice);
-  void velocityForcing(const Lattice& lattice);
+  void thermalForcing(Lattice& lattice);   // adds its heat source to the lattice's field
+  void velocityForcing(Lattice& lattice);  // adds its force to the lattice's fields
   void updateDiagnostics(const Lattice& lattice);
   double markerAngle(const Body& body, std::size_t k) const;
 
