@@ -462,6 +462,7 @@ void ImmersedBodies::updateDiagnostics(const Lattice& lattice) {
         if (spread_heat_) d.surface_heat_rate -= H - b.heat;
       }
       b.momentum = P;
+      d.internal_momentum = P;
       b.angular_momentum = L;
       b.heat = H;
       b.have_previous = true;

@@ -43,6 +43,9 @@ namespace thermosed::ibm {
 struct BodyDiagnostics {
   Eigen::Vector2d force_ib = Eigen::Vector2d::Zero();  // -sum F_l dV_l, IB reaction on the body
   Eigen::Vector2d force = Eigen::Vector2d::Zero();     // hydrodynamic: force_ib + d/dt internal momentum
+  // Momentum of the fluid inside the body, sum phi_s rho u over the interior cells, as last
+  // measured (Sec. 3.6(b)); zero without internal tracking.
+  Eigen::Vector2d internal_momentum = Eigen::Vector2d::Zero();
   double torque_ib = 0.0, torque = 0.0;                // about the centre, counter-clockwise
   double cd = 0.0, cl = 0.0;                           // F / (rho U^2 D / 2), drag along +x, lift along +y
   // Heat given to the fluid per step, sum S_l dV_l [T dx^2/dt], rho c_p = 1; positive when the
