@@ -8,6 +8,7 @@
 #include "input/case_file.hpp"
 #include "input/units.hpp"
 #include "particles/particle_case_table.hpp"
+#include "validation/grid_convergence.hpp"
 
 namespace thermosed {
 
@@ -59,42 +60,80 @@ std::vector<CheckResult> particleRestChecks(const ValidationContext& ctx) {
   };
 }
 
-std::vector<CheckResult> particleStokesChecks(const ValidationContext& ctx) {
-  // Terminal velocity of a disc centred between two walls at Re << 1 (physics.md Sec. 5.4):
-  // the drag per unit length is F = 4 pi mu U / (ln W* - 0.9157 + 1.7244 W*^-2 - 1.7302 W*^-4
-  // + 2.4056 W*^-6 - 4.5913 W*^-8), W* = W/d (Faxen; Happel & Brenner 1965), so
-  // U = (rho_s - rho_f) g a^2 (ln W* - 0.9157 + ...) / (4 mu). physics.md writes this factor as
-  // "K" with K^-1 = (...), which would put it the wrong way up: U must grow with ln W*.
-  const int d = ctx.quick ? 16 : 24;
+namespace {
+
+// Terminal velocity of a disc centred between two walls at Re << 1 (physics.md Sec. 5.4):
+// the drag per unit length is F = 4 pi mu U / (ln W* - 0.9157 + 1.7244 W*^-2 - 1.7302 W*^-4
+// + 2.4056 W*^-6 - 4.5913 W*^-8), W* = W/d (Faxen; Happel & Brenner 1965), so
+// U = (rho_s - rho_f) g a^2 (ln W* - 0.9157 + ...) / (4 mu). physics.md writes this factor as
+// "K" with K^-1 = (...), which would put it the wrong way up: U must grow with ln W*.
+struct StokesSettling {
+  double u = 0.0, u_ref = 0.0, reynolds = 0.0;
+  long steps = 0;
+};
+
+StokesSettling stokesSettling(int d, double ratio) {
   const double Wstar = 8.0, a = 0.5 * d, mu = 1.0 / 6.0;
   const double series = std::log(Wstar) - 0.9157 + 1.7244 / std::pow(Wstar, 2) - 1.7302 / std::pow(Wstar, 4) +
                         2.4056 / std::pow(Wstar, 6) - 4.5913 / std::pow(Wstar, 8);
   // (rho_s/rho_f - 1) g chosen for Re_p = U d / nu = 0.1.
   const double target_u = 0.1 * mu / d;
   const double dg = target_u * 4.0 * mu / (a * a * series);
+  auto sim = buildScene(channelCase(d, ratio, -dg / (ratio - 1.0), 330.0));
+  // The disturbance needs ~W^2 / (10 nu) steps to reach the walls: 40000 steps at d = 24
+  // plateau after ~20000; the run scales with d^2. Terminal velocity: the mean over the last
+  // quarter of the run.
+  StokesSettling r;
+  r.steps = static_cast<long>(40000.0 * d * d / (24.0 * 24.0));
+  double sum = 0.0;
+  long n = 0;
+  for (long s = 1; s <= r.steps; ++s) {
+    sim->step();
+    if (s > 3 * r.steps / 4) sum += -sim->bodies().velocity[theDisc(*sim)].y(), ++n;
+  }
+  r.u = sum / n;
+  r.u_ref = dg * a * a * series / (4.0 * mu);
+  r.reynolds = r.u * d / mu;
+  return r;
+}
+
+const char* kStokesSource = "physics.md Sec. 5.4 (Faxen; Happel & Brenner 1965): U = (rho_s - rho_f) g a^2 "
+                            "(ln W* - 0.9157 + ...) / (4 mu), W* = 8";
+
+}  // namespace
+
+std::vector<CheckResult> particleStokesChecks(const ValidationContext& ctx) {
+  const int d = ctx.quick ? 16 : 24;
   std::vector<CheckResult> out;
   for (double ratio : {1.5, 1.01}) {
-    auto sim = buildScene(channelCase(d, ratio, -dg / (ratio - 1.0), 330.0));
-    const long steps = ctx.quick ? 20000 : 40000;
-    // Terminal velocity: the mean over the last quarter of the run (the plateau; the
-    // disturbance needs ~W^2 / (10 nu) steps to reach the walls).
-    double sum = 0.0;
-    long n = 0;
-    for (long s = 1; s <= steps; ++s) {
-      sim->step();
-      if (s > 3 * steps / 4) sum += -sim->bodies().velocity[theDisc(*sim)].y(), ++n;
-    }
-    const double U = sum / n, U_ref = dg * a * a * series / (4.0 * mu);
+    const StokesSettling r = stokesSettling(d, ratio);
     std::ostringstream src;
-    src << "physics.md Sec. 5.4 (Faxen; Happel & Brenner 1965): U = (rho_s - rho_f) g a^2 (ln W* - 0.9157 + ...)"
-        << " / (4 mu), W* = 8, d = " << d << ", Re_p = " << U * d / mu << ", rho_s/rho_f = " << ratio << ", "
-        << steps << " steps; the diffuse interface acts ~0.35 node larger in radius (first order in 1/d: -3.9% "
+    src << kStokesSource << ", d = " << d << ", Re_p = " << r.reynolds << ", rho_s/rho_f = " << ratio << ", "
+        << r.steps << " steps; the diffuse interface acts ~0.35 node larger in radius (first order in 1/d: -3.9% "
         << "at d = 16, -2.4% at d = 24)";
     std::ostringstream name;
     name << "particle.stokes.terminal_velocity.ratio_" << ratio;
-    out.push_back(makeCheck(name.str(), U, U_ref, 0.03, src.str()));
+    out.push_back(makeCheck(name.str(), r.u, r.u_ref, 0.03, src.str()));
   }
   return out;
+}
+
+std::vector<CheckResult> particleStokesConvergenceChecks(const ValidationContext& ctx) {
+  (void)ctx;
+  // d = 16, 24, 36 (ratio 1.5): the observed order of the terminal velocity (Richardson,
+  // grid_convergence.hpp) and its extrapolate against the formula.
+  const int ds[3] = {16, 24, 36};
+  StokesSettling r[3];
+  for (int k = 0; k < 3; ++k) r[k] = stokesSettling(ds[k], 1.5);
+  const RichardsonEstimate e = richardson(r[0].u / r[0].u_ref, r[1].u / r[1].u_ref, r[2].u / r[2].u_ref, 1.5);
+  std::ostringstream src;
+  src << kStokesSource << ", rho_s/rho_f = 1.5, Re_p = 0.1; U/U_ref = " << r[0].u / r[0].u_ref << ", "
+      << r[1].u / r[1].u_ref << ", " << r[2].u / r[2].u_ref << " at d = 16, 24, 36";
+  return {
+      makeCheck("particle.stokes.observed_order", e.order, 0.0, 0.0, src.str(), CheckResult::Kind::Report),
+      makeCheck("particle.stokes.extrapolated_velocity_ratio", e.extrapolate, 1.0, 0.01,
+                src.str() + "; Richardson extrapolate of U/U_ref, ratio 1.5"),
+  };
 }
 
 std::vector<CheckResult> particleDktChecks(const ValidationContext& ctx) {
@@ -153,6 +192,8 @@ std::vector<CheckGroup> particleCheckGroups() {
       {"particle-rest", "a free disc (rho_s/rho_f = 1.01) in fluid at rest stays at rest", particleRestChecks},
       {"particle-stokes", "disc settling between two walls at Re_p = 0.1: wall-corrected Stokes terminal velocity",
        particleStokesChecks},
+      {"particle-stokes-convergence", "the Stokes settling check at d = 16, 24, 36: observed order and extrapolate",
+       particleStokesConvergenceChecks},
       {"particle-dkt", "two settling discs: drafting, kissing and tumbling times (cases/dkt-isothermal.toml)",
        particleDktChecks},
   };

@@ -11,6 +11,7 @@ std::vector<CheckGroup> particleCheckGroups();
 namespace validation {
 std::vector<CheckResult> particleRestChecks(const ValidationContext& ctx);
 std::vector<CheckResult> particleStokesChecks(const ValidationContext& ctx);
+std::vector<CheckResult> particleStokesConvergenceChecks(const ValidationContext& ctx);
 std::vector<CheckResult> particleDktChecks(const ValidationContext& ctx);
 }  // namespace validation
 

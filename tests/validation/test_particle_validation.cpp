@@ -25,3 +25,4 @@ void runGroup(const std::string& name) {
 TEST(ParticleValidation, DiscAtRestStaysAtRest) { runGroup("particle-rest"); }
 TEST(ParticleValidation, WallCorrectedStokesTerminalVelocity) { runGroup("particle-stokes"); }
 TEST(ParticleValidation, DraftingKissingTumbling) { runGroup("particle-dkt"); }
+TEST(ParticleValidation, StokesSettlingConvergence) { runGroup("particle-stokes-convergence"); }
