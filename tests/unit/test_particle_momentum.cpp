@@ -1,4 +1,5 @@
-// Momentum of fluid plus particle in a periodic box without walls (physics.md Sec. 6.6):
+// Conservation with moving particles (physics.md Sec. 6.6). Momentum of fluid plus particle
+// in a periodic box without walls:
 // the lattice's momentum M changes by the spread force sum_l F_l dV_l each step (Guo
 // forcing adds F dt exactly), the disc's by F_hyd = -sum_l F_l dV_l + (P_in^n - P_in^(n-1))
 // (Sec. 3.6(b)), so M + m U - P_in(last measured) is constant to round-off.
@@ -78,4 +79,68 @@ velocity = [0.01, 0.004]
   // Round-off: |q0| ~ m U ~ 1.5 summed over 4096 nodes a step; 1e-11 leaves room for 500 steps.
   EXPECT_LT(drift, 1e-11) << "q0 = " << q0.transpose();
   std::printf("momentum drift over 500 steps: %.3g (|q0| = %.3g)\n", drift, q0.norm());
+}
+
+TEST(ParticleHeat, ClosedAdiabaticBoxHoldsTheHeatTheMovingParticlesGive) {
+  // physics.md Sec. 6.6, for moving particles: two cold Dirichlet discs settle through warm
+  // fluid in a closed adiabatic box (with buoyancy). The fluid's heat content sum T dx^2 changes
+  // by exactly the heat spread at the discs' surfaces (issue 12: 1e-6 relative). Moving the
+  // markers every step must not create or lose heat.
+  const char* text = R"(
+[case]
+name = "heat-box"
+[domain]
+nx = 64
+ny = 96
+[fluid]
+units = "lattice"
+tau = 0.8
+[heat]
+tau = 0.8
+[initial]
+temperature = 1.0
+[boundary.left]
+flow = "wall"
+thermal = "adiabatic"
+[boundary.right]
+flow = "wall"
+thermal = "adiabatic"
+[boundary.bottom]
+flow = "wall"
+thermal = "adiabatic"
+[boundary.top]
+flow = "wall"
+thermal = "adiabatic"
+[particles]
+diameter = 10
+density_ratio = 1.5
+gravity = [0, -2e-5]
+thermal = "dirichlet"
+temperature = 0.0
+[[particle]]
+position = [24.3, 70.2]
+[[particle]]
+position = [40.1, 55.7]
+)";
+  const CaseSpec spec = parseCaseText(text, "heat-box.toml", {}, caseSchema());
+  auto sim = buildSimulation(spec, convertUnits(spec));
+  const auto* ibm = dynamic_cast<const ibm::ImmersedBodies*>(sim->modules().front().get());
+  ASSERT_NE(ibm, nullptr);
+  auto content = [&] {
+    MacroFields m;
+    sim->lattice().computeMoments(m);  // raw sum g: the module has cleared its source
+    double s = 0.0;
+    for (double t : m.temperature) s += t;
+    return s;
+  };
+  const double before = content();
+  const Eigen::Vector2d start = sim->bodies().position[0];
+  for (int n = 0; n < 1500; ++n) sim->step();
+  const double injected = ibm->heatInjected(), change = content() - before;
+  EXPECT_LT(injected, -10.0);  // cold discs take heat from the fluid
+  EXPECT_GT((sim->bodies().position[0] - start).norm(), 0.25);  // and they moved (0.53 node measured)
+  EXPECT_LT(std::fabs(change - injected) / std::fabs(injected), 1e-6)
+      << "content change " << change << ", injected " << injected;
+  std::printf("heat balance of moving discs: change %.10g, injected %.10g, relative error %.3g\n", change, injected,
+              std::fabs(change - injected) / std::fabs(injected));
 }
