@@ -3,6 +3,7 @@
 // spreading, bodies.csv has one row per body per sample, and a saved simulation continues
 // bit-identically.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -190,7 +191,7 @@ TEST(BodyRemoval, BodyRemovedFromTheStateNoLongerSpreads) {
 }
 
 TEST(BodiesCsv, OneRowPerBodyPerSampleWithTheirIds) {
-  const auto dir = std::filesystem::temp_directory_path() / "thermosed_bodies_csv_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("thermosed_bodies_csv_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   BodyState state;
   BodyInit a, b;
@@ -238,7 +239,7 @@ TEST(BodiesCsv, OneRowPerBodyPerSampleWithTheirIds) {
 }
 
 TEST(BodiesCsv, CaseRunWritesBodyRowsAndOnlySystemFiguresInDiagnostics) {
-  const auto dir = std::filesystem::temp_directory_path() / "thermosed_case_bodies_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("thermosed_case_bodies_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const std::string text = R"(
 [case]

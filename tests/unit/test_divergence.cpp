@@ -3,6 +3,7 @@
 // cause, and keep its last good output: fields written before the failure stay valid and
 // the .pvd index names only files that exist.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -42,7 +43,7 @@ Result runThermosed(const std::string& args) {
 }  // namespace
 
 TEST(Divergence, StopsWithWhereAndWhyAndKeepsLastGoodOutput) {
-  const fs::path out = fs::temp_directory_path() / "thermosed_divergence_test";
+  const fs::path out = fs::temp_directory_path() / ("thermosed_divergence_test_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string case_file = std::string(THERMOSED_SOURCE_DIR) + "/tests/data/unstable-vortex.toml";
   const Result r = runThermosed("run " + case_file + " --out " + out.string() + " --quiet");
@@ -75,7 +76,7 @@ TEST(Divergence, StopsWithWhereAndWhyAndKeepsLastGoodOutput) {
 TEST(Divergence, MachGuardHonoursTheRequestedLimit) {
   // With the guard raised to run.max_mach = 0.99 the same vortex runs on further, and the
   // message quotes that limit with the step and the node.
-  const fs::path out = fs::temp_directory_path() / "thermosed_divergence_nan_test";
+  const fs::path out = fs::temp_directory_path() / ("thermosed_divergence_nan_test_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string case_file = std::string(THERMOSED_SOURCE_DIR) + "/tests/data/unstable-vortex.toml";
   const Result r = runThermosed("run " + case_file + " --out " + out.string() +

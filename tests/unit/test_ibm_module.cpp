@@ -1,6 +1,7 @@
 // Immersed bodies as a module: exact invariants (physics.md Sec. 6.6), forcing options,
 // conduction in the annulus at modest resolution (Sec. 5.2), outputs and the [[body]] table.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -216,7 +217,7 @@ TEST(IbmModule, DiagnosticsSnapshotAndSurfaceCsv) {
   const std::shared_ptr<Snapshot> snap = scene.sim->snapshot(request);
   ASSERT_EQ(snap->particles.size(), 1u);
   EXPECT_DOUBLE_EQ(snap->particles[0].radius, 8.0);
-  const auto dir = std::filesystem::temp_directory_path() / "thermosed_ibm_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("thermosed_ibm_test_" + std::to_string(::getpid()));
   ibm.writeFinalOutputs(*lat, dir.string());
   std::ifstream f(dir / "disc_surface.csv");
   ASSERT_TRUE(f.good());

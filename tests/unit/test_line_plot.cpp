@@ -1,6 +1,7 @@
 // Plots drawn headless through OSMesa with vtkChartXY: a rising red line must come out
 // as red pixels whose image rows fall as their columns grow (y up is row down).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #ifdef THERMOSED_WITH_RENDER
 
@@ -34,7 +35,7 @@ double redLineSlope(bool log_axes, const std::vector<double>& x, const std::vect
   s.x = x;
   s.y = y;
   spec.series.push_back(s);
-  const auto path = std::filesystem::temp_directory_path() / "thermosed_line_plot_test.png";
+  const auto path = std::filesystem::temp_directory_path() / ("thermosed_line_plot_test_" + std::to_string(::getpid()) + (log_axes ? "_log" : "") + ".png");
   writeLinePlot(spec, path);
   EXPECT_TRUE(std::filesystem::exists(path));
 
