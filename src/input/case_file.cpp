@@ -773,6 +773,7 @@ void parseOutputTable(TableReader& t, CaseSpec& spec) {
   t.readChoice("format", o.format, {"vti", "vtu"});
   t.readNonNegative("diagnostics_every", o.diagnostics_every);
   t.readNonNegative("particles_every", o.particles_every);
+  if (o.particles_every == 0) o.particles_every = o.diagnostics_every;  // the documented default
 }
 
 void parseRenderTable(TableReader& t, CaseSpec& spec) {
@@ -913,7 +914,7 @@ void outputJson(const CaseSpec& s, Json& j) {
   o["fields"] = strings(s.output.fields);
   o["format"] = s.output.format;
   o["diagnostics_every"] = s.output.diagnostics_every;
-  o["particles_every"] = s.output.particles_every > 0 ? s.output.particles_every : s.output.diagnostics_every;
+  o["particles_every"] = s.output.particles_every;
 }
 
 void renderJson(const CaseSpec& s, Json& j) {

@@ -93,7 +93,7 @@ struct OutputSpec {
   std::vector<std::string> fields{"density", "velocity"};  // [output].fields
   std::string format = "vti";          // [output].format = "vti"|"vtu"
   int diagnostics_every = 100;         // [output].diagnostics_every
-  int particles_every = 0;             // [output].particles_every: particles.csv rows, 0 = diagnostics_every
+  int particles_every = 0;             // [output].particles_every: particles.csv rows; 0 or absent = diagnostics_every
 };
 
 struct RenderSpec {

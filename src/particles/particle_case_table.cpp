@@ -151,9 +151,15 @@ void parseParticle(TableReader& t, CaseSpec& spec) {
   list.particles.push_back(p);
 }
 
+bool isSingle(const ParticleSpec& p) { return p.origin.rfind("particle[", 0) == 0; }
+
+// "particle[2]" or "particles.array[0] #12", for messages.
 std::string describe(const ParticleSpec& p) {
-  return p.origin.rfind("particle[", 0) == 0 ? p.origin : p.origin + " #" + std::to_string(p.index_in_origin);
+  return isSingle(p) ? p.origin : p.origin + " #" + std::to_string(p.index_in_origin);
 }
+
+// The dotted key an error about the particle's place points at.
+std::string positionKey(const ParticleSpec& p) { return isSingle(p) ? p.origin + ".position" : p.origin; }
 
 // Every particle inside the box and apart from the others at the start (O(N) with a grid).
 void checkParticles(const CaseSpec& spec) {
@@ -172,7 +178,7 @@ void checkParticles(const CaseSpec& spec) {
       std::ostringstream os;
       os << describe(p) << " at (" << c.x() << ", " << c.y() << ") nodes with radius " << R
          << " crosses a wall or lies outside the " << spec.nx << " x " << spec.ny << " box";
-      throwCaseError(spec, p.origin + (p.origin.rfind("particle[", 0) == 0 ? ".position" : ""), os.str());
+      throwCaseError(spec, positionKey(p), os.str());
     }
   }
   // Overlaps: a grid of cells no smaller than the largest diameter.
@@ -193,7 +199,7 @@ void checkParticles(const CaseSpec& spec) {
           if (gap < 0.0) {
             std::ostringstream os;
             os << describe(p) << " overlaps " << describe(q) << " by " << -gap << " nodes at the start";
-            throwCaseError(spec, p.origin + (p.origin.rfind("particle[", 0) == 0 ? ".position" : ""), os.str());
+            throwCaseError(spec, positionKey(p), os.str());
           }
         }
       }

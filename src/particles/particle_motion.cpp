@@ -20,7 +20,11 @@ void ParticleMotion::advance(BodyState& bodies) {
   if (free_.empty()) return;
 
   // Gather: mass and inertia of uniform discs, rho_f = 1 (lattice).
-  discs_ = DiscArrays{};
+  // Cleared, not reallocated: the arrays keep their capacity from step to step.
+  for (auto* v : {&discs_.radius, &discs_.mass, &discs_.inertia, &discs_.angular_velocity, &discs_.angle}) v->clear();
+  discs_.id.clear();
+  discs_.position.clear();
+  discs_.velocity.clear();
   loads_.clear();
   torques_.clear();
   for (std::size_t i : free_) {

@@ -87,17 +87,13 @@ struct CaseRun::Impl {
     addSteps();
   }
 
-  // A row of diagnostics.csv and one row per body of bodies.csv.
-  int particlesEvery() const {
-    return spec.output.particles_every > 0 ? spec.output.particles_every : spec.output.diagnostics_every;
-  }
-
   void sampleParticles() {
     SnapshotRequest request;  // particles only: no pass over the lattice
     request.particles = true;
     particle_series->add(*sim->snapshot(request));
   }
 
+  // A row of diagnostics.csv and one row per body of bodies.csv.
   void sampleDiagnostics() {
     last_good_diagnostics = sim->diagnostics();
     log->add(sim->stepsDone(), sim->time(), last_good_diagnostics);
@@ -110,6 +106,7 @@ struct CaseRun::Impl {
 
   bool outputDue(long n) const { return spec.output.every > 0 && n % spec.output.every == 0; }
   bool diagnosticsDue(long n) const { return spec.output.diagnostics_every > 0 && n % spec.output.diagnostics_every == 0; }
+  bool frameDue(long n) const { return frame_every > 0 && n % frame_every == 0; }
 
   // The health scan runs at its own period and before anything is written, so that no
   // file ever holds a diverged state.
@@ -152,16 +149,14 @@ struct CaseRun::Impl {
     const int check_every = std::max(1, spec.run.check_every);
     // Every step, so that it also runs before each write; cheap when nothing is due.
     run->addStep("health", 1, [this, check_every](Run&) {
-      const long n = sim->stepsDone();
-      const bool frame_due = frame_every > 0 && n % frame_every == 0;
-      if (n % check_every != 0 && !outputDue(n) && !diagnosticsDue(n) && !frame_due) {
-        // A module failure (an overlap) stops the run at once, before another step moves on.
-        if (std::string f = sim->moduleFailure(); !f.empty()) {
-          diverged_message = f;
-          return StepOutcome::stopWith("diverged", f);
-        }
-        return StepOutcome{};
+      // A module failure (an overlap) stops the run at once, before another step moves on;
+      // the scan of the fields runs at its period and before every write.
+      if (std::string f = sim->moduleFailure(); !f.empty()) {
+        diverged_message = f;
+        return StepOutcome::stopWith("diverged", f);
       }
+      const long n = sim->stepsDone();
+      if (n % check_every != 0 && !outputDue(n) && !diagnosticsDue(n) && !frameDue(n)) return StepOutcome{};
       return checkHealth();
     });
     if (spec.output.diagnostics_every > 0)
@@ -169,8 +164,8 @@ struct CaseRun::Impl {
         sampleDiagnostics();
         return StepOutcome{};
       });
-    if (particle_series && particlesEvery() > 0)
-      run->addStep("particles_csv", particlesEvery(), [this](Run&) {
+    if (particle_series && spec.output.particles_every > 0)
+      run->addStep("particles_csv", spec.output.particles_every, [this](Run&) {
         PhaseTimes::Scope t(&run->times(), "output");
         sampleParticles();
         return StepOutcome{};
@@ -179,7 +174,7 @@ struct CaseRun::Impl {
         "output_schedule", 1,
         [this](Run&) {
           const long n = sim->stepsDone();
-          const bool fields_due = outputDue(n), frame_due = frame_every > 0 && n % frame_every == 0;
+          const bool fields_due = outputDue(n), frame_due = frameDue(n);
           if (fields_due || frame_due) writeOutputs(fields_due, frame_due);
           return StepOutcome{};
         },
@@ -288,8 +283,6 @@ CaseRun::~CaseRun() = default;
 
 int CaseRun::execute() { return impl_->execute(); }
 Run& CaseRun::run() { return *impl_->run; }
-Simulation& CaseRun::simulation() { return *impl_->sim; }
-int CaseRun::frameEvery() const { return impl_->frame_every; }
 CoreShare& CaseRun::cores() { return impl_->cores; }
 RenderService* CaseRun::renderer() {
 #ifdef THERMOSED_WITH_RENDER

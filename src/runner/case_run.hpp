@@ -42,9 +42,6 @@ class CaseRun {
   int execute();
 
   Run& run();
-  Simulation& simulation();
-  // Steps between frames (0: no renderer).
-  int frameEvery() const;
   // The core the picture threads borrow from the simulation, and the renderer (nullptr
   // without frames or movie): for benchmarks that time the run's parts.
   CoreShare& cores();

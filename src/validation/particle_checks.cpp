@@ -33,8 +33,8 @@ std::unique_ptr<Simulation> buildScene(const std::string& text) {
   return buildSimulation(spec, convertUnits(spec));
 }
 
-// The free disc's index in the body state (the only body).
-std::size_t theDisc(const Simulation&) { return 0; }
+// The free disc's index in the body state of these scenes (their only body).
+constexpr std::size_t kDisc = 0;
 
 }  // namespace
 
@@ -44,12 +44,12 @@ std::vector<CheckResult> particleRestChecks(const ValidationContext& ctx) {
   // round-off, at the density ratio where explicit coupling is most fragile (1.01).
   auto sim = buildScene(channelCase(16, 1.01, 0.0, 256.0));
   double umax = 0.0, drift = 0.0;
-  const Eigen::Vector2d x0 = sim->bodies().position[theDisc(*sim)];
+  const Eigen::Vector2d x0 = sim->bodies().position[kDisc];
   for (int n = 0; n < 3000; ++n) {
     sim->step();
-    umax = std::max(umax, sim->bodies().velocity[theDisc(*sim)].norm());
+    umax = std::max(umax, sim->bodies().velocity[kDisc].norm());
   }
-  drift = (sim->bodies().position[theDisc(*sim)] - x0).norm();
+  drift = (sim->bodies().position[kDisc] - x0).norm();
   return {
       makeCheck("particle.rest.max_velocity", umax, 0.0, 1e-13,
                 "physics.md Sec. 6.6: a free disc (rho_s/rho_f = 1.01, g = 0) in fluid at rest stays at rest; "
@@ -89,7 +89,7 @@ StokesSettling stokesSettling(int d, double ratio) {
   long n = 0;
   for (long s = 1; s <= r.steps; ++s) {
     sim->step();
-    if (s > 3 * r.steps / 4) sum += -sim->bodies().velocity[theDisc(*sim)].y(), ++n;
+    if (s > 3 * r.steps / 4) sum += -sim->bodies().velocity[kDisc].y(), ++n;
   }
   r.u = sum / n;
   r.u_ref = dg * a * a * series / (4.0 * mu);
