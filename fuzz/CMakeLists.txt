@@ -7,6 +7,7 @@ add_executable(fuzz_case_reader
   ${PROJECT_SOURCE_DIR}/src/input/case_file.cpp
   ${PROJECT_SOURCE_DIR}/src/input/units.cpp
   ${PROJECT_SOURCE_DIR}/src/input/toml_prescan.cpp
+  ${PROJECT_SOURCE_DIR}/src/input/storage_warnings.cpp
   ${PROJECT_SOURCE_DIR}/src/lattice/boundary_links.cpp
   ${PROJECT_SOURCE_DIR}/src/util/json.cpp
   ${PROJECT_SOURCE_DIR}/src/ibm/body_case_table.cpp
