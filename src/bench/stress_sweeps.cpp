@@ -69,12 +69,13 @@ std::string packing(double stiffness, int substeps) {
          num(stiffness) + "\nrestitution = 0.9\nsubsteps = " + std::to_string(substeps) + "\n[run]\ncheck_every = 50\n";
 }
 
-// One disc of d = 12 settling from rest in a 64 x 192 channel at density ratio r.
-std::string settlingDisc(double ratio, double gravity) {
+// One disc of d = 12 settling from rest in a 64 x 192 channel at density ratio r, with or
+// without the internal-fluid term of its hydrodynamic force.
+std::string settlingDisc(double ratio, double gravity, bool internal_fluid) {
   return "[case]\nname = \"stress-settling\"\n[domain]\nnx = 64\nny = 192\n[fluid]\nunits = \"lattice\"\ntau = "
-         "0.8\n[particles]\ndiameter = 12.0\ndensity_ratio = " +
-         num(ratio) + "\ngravity = [0.0, " + num(-gravity) +
-         "]\n[[particle]]\nposition = [32.0, 150.0]\n[run]\ncheck_every = 50\n";
+         "0.8\n[particles]\ndiameter = 12.0\ninternal_fluid = \"" +
+         std::string(internal_fluid ? "on" : "off") + "\"\ndensity_ratio = " + num(ratio) + "\ngravity = [0.0, " +
+         num(-gravity) + "]\n[[particle]]\nposition = [32.0, 150.0]\n[run]\ncheck_every = 50\n";
 }
 
 // A cylinder with a uniform heat flux q D / (k dT_ref) = qd in a closed cavity with cold walls
@@ -184,10 +185,11 @@ std::vector<StressSweep> stressSweeps(bool quick) {
       for (int sub : subs) s.points.push_back(point(s.name, k, sub, packing(k, sub), quick ? 800 : 3000));
     all.push_back(std::move(s));
   }
-  {
+  for (bool internal : {true, false}) {
     StressSweep s;
-    s.name = "density-ratio";
-    s.title = "one disc d = 12 settling (internal-fluid term on): density ratio vs gravity";
+    s.name = internal ? "density-ratio" : "density-ratio-no-internal";
+    s.title = std::string("one disc d = 12 settling (internal-fluid term ") + (internal ? "on" : "off") +
+              "): density ratio vs gravity";
     s.x_name = "rho_s / rho_f - 1";
     s.y_name = "gravity (lattice)";
     s.log_x = s.log_y = true;
@@ -195,7 +197,8 @@ std::vector<StressSweep> stressSweeps(bool quick) {
                                          : std::vector<double>{1.001, 1.01, 1.05, 1.2, 1.5, 3.0};
     const std::vector<double> gs = quick ? std::vector<double>{1e-5, 1e-3} : std::vector<double>{1e-5, 1e-4, 1e-3};
     for (double r : rs)
-      for (double g : gs) s.points.push_back(point(s.name, r - 1.0, g, settlingDisc(r, g), quick ? 800 : 3000));
+      for (double g : gs)
+        s.points.push_back(point(s.name, r - 1.0, g, settlingDisc(r, g, internal), quick ? 800 : 3000));
     all.push_back(std::move(s));
   }
   {

@@ -29,7 +29,7 @@ std::vector<ibm::BodySpec> particleBodies(const particles::ParticleList& list, c
     b.temperature = p.temperature;
     if (p.heat_flux) b.heat_flux = *p.heat_flux;
     if (p.heat_flux_dimensionless) b.heat_flux_dimensionless = *p.heat_flux_dimensionless * spec.heat.temperature_difference;
-    b.internal_fluid = ibm::InternalFluid::On;
+    b.internal_fluid = p.internal_fluid ? ibm::InternalFluid::On : ibm::InternalFluid::Off;
     out.push_back(b);
   }
   return out;

@@ -25,6 +25,7 @@ void readProperties(TableReader& t, ParticleSpec& p, const CaseSpec& spec) {
   double d = 0.0;
   if (t.readPositive("diameter", d)) p.diameter = lengthToNodes(spec, d);
   t.readPositive("density_ratio", p.density_ratio);
+  t.readEnum("internal_fluid", p.internal_fluid, {{"on", true}, {"off", false}});
   t.readEnum("thermal", p.thermal,
              {{"none", ThermalCondition::None}, {"dirichlet", ThermalCondition::Dirichlet},
               {"neumann", ThermalCondition::Neumann}});
@@ -225,6 +226,7 @@ void particlesToJson(const CaseSpec& spec, Json& out) {
     j["position_nodes"] = Json(Json::Array{Json(q.position.x()), Json(q.position.y())});
     j["diameter_nodes"] = q.diameter;
     j["density_ratio"] = q.density_ratio;
+    j["internal_fluid"] = q.internal_fluid ? "on" : "off";
     j["thermal"] = q.thermal == ThermalCondition::Dirichlet ? "dirichlet"
                    : q.thermal == ThermalCondition::Neumann ? "neumann"
                                                             : "none";

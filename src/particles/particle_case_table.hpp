@@ -55,6 +55,9 @@ struct ParticleSpec {
   double angular_velocity = 0.0;
   double diameter = 0.0;
   double density_ratio = 1.0;
+  // The rigid-body interior term of the hydrodynamic force (Kempe & Froehlich 2012, Sec. 3.6(b)
+  // of physics.md); off only to measure what it buys near rho_s/rho_f = 1.
+  bool internal_fluid = true;
   ThermalCondition thermal = ThermalCondition::None;
   double temperature = 0.0;
   std::optional<double> heat_flux;                // lattice units, leaving the surface

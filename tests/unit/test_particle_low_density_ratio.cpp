@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "coupling/features.hpp"
 #include "coupling/simulation_from_case.hpp"
@@ -59,4 +61,51 @@ position = [31.5, 200.0]
   std::printf("rho_s/rho_f = 1.002: max kinetic energy %.4g = %.3f of the Stokes terminal value; final speed %.4g = "
               "%.3f U_s\n",
               e_max, e_max / e_stokes, v_end, v_end / stokes.velocity);
+}
+
+// particles.internal_fluid = "off" drops the rate of change of the interior fluid's momentum
+// from the hydrodynamic force (Kempe & Froehlich 2012; physics.md Sec. 3.6(b)). The IB force
+// then still pays for accelerating the interior fluid, so the disc behaves as if its inertia
+// were m_s + m_f: from rest it accelerates more slowly, and it reaches the same terminal
+// velocity (the interior momentum no longer changes). Inviscid bound from the added mass of a
+// circular cylinder (C_a = 1, Lamb 1932 Sec. 68): the early speed ratio off/on is at least
+// (m_s + m_f) / (m_s + 2 m_f) = 0.668 at rho_s/rho_f = 1.01, and below 1. Lattice units.
+TEST(ParticleLowDensityRatio, WithoutTheInteriorTermTheDiscIsSlowerFromRestNotAtTheEnd) {
+  auto settle = [](const char* internal, int steps) {
+    const std::string text = std::string(R"(
+[case]
+name = "internal-fluid"
+[domain]
+nx = 64
+ny = 192
+[fluid]
+units = "lattice"
+tau = 0.8
+[particles]
+diameter = 12.0
+density_ratio = 1.01
+gravity = [0.0, -1e-3]
+internal_fluid = ")") + internal + R"("
+[[particle]]
+position = [32.0, 150.0]
+)";
+    const CaseSpec spec = parseCaseText(text, "internal-fluid.toml", {}, caseSchema());
+    auto sim = buildSimulation(spec, convertUnits(spec));
+    std::vector<double> v;
+    for (int n = 1; n <= steps; ++n) {
+      sim->step();
+      if (n == 200 || n == steps) v.push_back(-sim->bodies().velocity[0].y());
+    }
+    return v;
+  };
+  const std::vector<double> on = settle("on", 1500), off = settle("off", 1500);
+  const double early = off[0] / on[0], late = off[1] / on[1];
+  std::printf("internal_fluid off/on: speed ratio %.4f after 200 steps, %.4f after 1500\n", early, late);
+  const double bound = (1.01 + 1.0) / (1.01 + 2.0);
+  EXPECT_GT(early, bound);
+  EXPECT_LT(early, 0.95);  // measured 0.882: the term is not a no-op
+  EXPECT_GT(late, 0.97);   // measured 0.984, converging on the same terminal velocity
+  EXPECT_THROW(parseCaseText("[case]\nname = \"x\"\n[domain]\nnx = 8\nny = 8\n[particles]\ninternal_fluid = \"maybe\"\n",
+                             "bad.toml", {}, caseSchema()),
+               CaseError);
 }
