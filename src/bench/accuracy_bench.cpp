@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,8 +15,12 @@
 #include "bench/pareto.hpp"
 #include "coupling/features.hpp"
 #include "coupling/simulation_from_case.hpp"
+#include "coupling/temperature_range.hpp"
 #include "input/case_file.hpp"
+#include "input/run_start_spec.hpp"
 #include "runner/steady_state.hpp"
+#include "sim/boundary_ramp.hpp"
+#include "sim/health_guard.hpp"
 #include "util/atomic_file.hpp"
 #include "util/json.hpp"
 #ifdef THERMOSED_WITH_RENDER
@@ -37,13 +42,30 @@ struct Row {
   bool pareto = false;
 };
 
-// The health scan of `thermosed run` at its period: a diverged run is recorded, not measured.
-void addHealthStep(Run& run, const CaseSpec& spec) {
-  const double max_mach = spec.run.max_mach;
-  run.addStep("health", std::max(1, spec.run.check_every), [max_mach](Run& r) {
-    const HealthReport h = r.simulation().checkHealth(max_mach);
-    return h.ok ? StepOutcome{} : StepOutcome::stopWith("diverged", h.message);
+// The guard and the inflow ramp of `thermosed run`, so that a variant runs as the case would:
+// the shipped cylinder cases ramp their inflow over run.ramp_steps, and a start-up transient
+// above run.max_mach is not a divergence (sim/health_guard.hpp). Before they were here the
+// shipped heated cylinder started impulsively and was recorded "diverged" at step 1000. A
+// diverged run is recorded, not measured.
+void addGuardAndRamp(Run& run, const CaseSpec& spec, const LatticeSetup& setup) {
+  const RunStartSpec start = runStart(spec);
+  auto guard = std::make_shared<HealthGuard>(
+      HealthLimits{spec.run.max_mach, start.mach_grace_steps, possibleTemperatureRange(spec), setup.lattice.tau_g});
+  const long check_every = std::max(1, spec.run.check_every);
+  run.addStep("health", 1, [guard, check_every](Run& r) {
+    const Simulation& sim = r.simulation();
+    if (std::string f = sim.moduleFailure(); !f.empty()) return StepOutcome::stopWith("diverged", f);
+    const long n = sim.stepsDone();
+    if (n % check_every != 0 && !guard->wantsScan(n)) return StepOutcome{};
+    const HealthVerdict v = guard->check(sim);
+    return v.stop ? StepOutcome::stopWith("diverged", v.message) : StepOutcome{};
   });
+  auto ramp = std::make_shared<BoundaryRamp>(run.simulation(), start.ramp_steps);
+  if (ramp->active())
+    run.addStep("boundary_ramp", 1, [ramp](Run& r) {
+      ramp->apply(r.simulation());
+      return StepOutcome{};
+    });
 }
 
 // One variant run to its answer: a steady case until its steady-state test (or its step
@@ -71,7 +93,7 @@ std::vector<Row> runVariant(const SweepProblem& p, const SweepVariant& v) {
   const auto t0 = std::chrono::steady_clock::now();
   auto sim = buildSimulation(spec, setup);
   Run run(*sim);
-  addHealthStep(run, spec);
+  addGuardAndRamp(run, spec, setup);
   addSteadyStateStep(run, spec);
   measure->attach(run, spec, setup);
   const RunResult result = run.advanceTo(setup.steps);
