@@ -99,6 +99,12 @@ void FieldView::setOptions(SceneOptions options) {
   redraw();
 }
 
+std::array<double, 2> FieldView::toLattice(int view, double px, double py) const {
+  // The view maps lattice to pixels affinely: two points give its scale and offset.
+  const auto p0 = scene_->latticeToPixel(view, 0, 0), p1 = scene_->latticeToPixel(view, 1, 1);
+  return {(px - p0[0]) / (p1[0] - p0[0]), (py - p0[1]) / (p1[1] - p0[1])};
+}
+
 std::optional<LatticePick> FieldView::pick(double px, double py) const {
   if (!snapshot_) return std::nullopt;
   for (int k = 0; k < scene_->viewCount(); ++k) {

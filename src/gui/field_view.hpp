@@ -49,6 +49,8 @@ class FieldView {
   // The lattice point drawn at texture pixel (px, py) (column from the left, row from the
   // top), or nothing when the pixel is outside every field view.
   std::optional<LatticePick> pick(double px, double py) const;
+  // The lattice point drawn (or that would be drawn) at texture pixel (px, py) of view k.
+  std::array<double, 2> toLattice(int view, double px, double py) const;
   // Texture pixel of lattice point (x, y) in view k.
   std::array<double, 2> toPixel(int view, double x, double y) const { return scene_->latticeToPixel(view, x, y); }
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 #include "coupling/features.hpp"
 #include "gui/field_view.hpp"
@@ -69,6 +70,9 @@ class WindowLoop {
     // At most 60 frames a second while the run plays (Xvfb has no vertical sync to pace
     // the swap); an idle window sleeps until an event.
     using Clock = std::chrono::steady_clock;
+    // A scripted key goes down before one frame and up before the next, as a typed one does.
+    if (key_down_) window_.sendKey(std::exchange(key_down_, 0), false);
+    if (const int key = player_.keyDue()) window_.sendKey(key_down_ = key, true);
     const bool busy = scripted_ || session_.driver().status().playing;
     const double left = std::chrono::duration<double>(next_frame_ - Clock::now()).count();
     window_.beginFrame(busy ? std::max(0.0, left) : 0.05);
@@ -119,6 +123,7 @@ class WindowLoop {
   PanelState panels_;
   ScriptPlayer player_;
   bool scripted_;
+  int key_down_ = 0;
   RateMeter frames_, updates_;
   std::chrono::steady_clock::time_point next_frame_ = std::chrono::steady_clock::now();
 };

@@ -4,7 +4,10 @@
 #include <filesystem>
 
 #include "gui/live_edit.hpp"
+#include "coupling/features.hpp"
+#include "coupling/live_particles.hpp"
 #include "coupling/particle_insertion.hpp"
+#include "coupling/saved_particles.hpp"
 #include "input/case_file.hpp"
 #include "output/vtk_export.hpp"
 #include "util/atomic_file.hpp"
@@ -32,6 +35,7 @@ Json vec(const Eigen::Vector2d& v) {
 GuiSession::GuiSession(GuiOptions options, CaseSpec spec, LatticeSetup setup)
     : options_(std::move(options)), spec_(std::move(spec)), setup_(std::move(setup)) {
   driver_ = std::make_unique<SimDriver>(spec_, setup_, request());
+  feature_lines_ = featureReport(spec_, setup_);
 }
 
 SnapshotRequest GuiSession::request() const {
@@ -55,7 +59,7 @@ bool GuiSession::edit(const std::string& key_value) {
   const std::string key = keyOf(key_value);
   std::vector<std::string> sets = options_.sets;
   sets.insert(sets.end(), edits_.begin(), edits_.end());
-  EditOutcome out = evaluateEdit(options_.case_path, sets, key_value, setup_);
+  EditOutcome out = evaluateEdit(options_.case_path, sets, key_value, setup_, &spec_);
   if (!out.accepted) {
     refused_[key] = out.message;
     say("refused: " + out.message);
@@ -65,6 +69,7 @@ bool GuiSession::edit(const std::string& key_value) {
   edits_.push_back(key_value);
   spec_ = std::move(out.spec);
   setup_ = std::move(out.setup);
+  feature_lines_ = featureReport(spec_, setup_);
   char units[160];
   std::snprintf(units, sizeof units, "tau_f = %.6g, tau_g = %.6g, Mach = %.3g, dt = %.4g s", setup_.lattice.tau_f,
                 setup_.lattice.tau_g, setup_.mach, setup_.dt);
@@ -73,8 +78,12 @@ bool GuiSession::edit(const std::string& key_value) {
     driver_->setRequest(request());
     say("view: " + key_value);
   } else if (out.needs_rebuild) {
+    forgetClicks();
     driver_->rebuild(spec_, setup_);
     say(out.message + " (" + units + ")");
+  } else if (out.particles_live) {
+    driver_->post([spec = spec_, setup = setup_](Simulation& sim) { applyParticleEdit(sim, spec, setup); });
+    say("applied between steps: " + key_value + " (" + units + ")");
   } else {
     driver_->post(liveChange(setup_.lattice));
     say("applied between steps: " + key_value + " (" + units + ")");
@@ -82,7 +91,15 @@ bool GuiSession::edit(const std::string& key_value) {
   return true;
 }
 
+void GuiSession::forgetClicks() {
+  std::lock_guard lock(clicks_->mutex);
+  ++clicks_->generation;
+  clicks_->added.clear();
+  clicks_->removed.clear();
+}
+
 void GuiSession::reset() {
+  forgetClicks();
   driver_->rebuild(spec_, setup_);
   inspected = -1;
   say("reset to the initial state");
@@ -101,13 +118,24 @@ void GuiSession::click(double x, double y) {
     case ClickTool::Remove: {
       const bool add = tool == ClickTool::Add;
       auto notes = notes_;
-      driver_->post([add, x, y, notes](Simulation& sim) {
+      auto clicks = clicks_;
+      long generation = 0;
+      {
+        std::lock_guard lock(clicks->mutex);
+        generation = clicks->generation;
+      }
+      driver_->post([add, x, y, notes, clicks, generation](Simulation& sim) {
         std::string text;
         try {
+          std::lock_guard lock(clicks->mutex);
+          const bool current = clicks->generation == generation;
           if (add) {
-            text = "added particle " + std::to_string(addParticleLike(sim, {x, y}));
+            const int id = addParticleLike(sim, {x, y});
+            if (current) clicks->added[id] = {x, y};
+            text = "added particle " + std::to_string(id);
           } else {
             const int id = removeBodyAt(sim, {x, y});
+            if (id >= 0 && current && !clicks->added.erase(id)) clicks->removed.insert(id);
             text = id < 0 ? "no body there to remove" : "removed body " + std::to_string(id);
           }
         } catch (const std::invalid_argument& e) {
@@ -146,9 +174,21 @@ void GuiSession::saveCase(const std::string& path) {
   sets.insert(sets.end(), edits_.begin(), edits_.end());
   try {
     if (auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
-    writeFileAtomically(path, "# " + spec_.name + ": " + options_.case_path + " with the window's edits\n" +
-                                  caseTextWithSets(options_.case_path, sets));
-    say("saved the parameters as " + path + (sets.empty() ? "" : " (" + std::to_string(sets.size()) + " edits)"));
+    std::string text = caseTextWithSets(options_.case_path, sets);
+    std::vector<Eigen::Vector2d> added;
+    std::set<int> removed;
+    {
+      std::lock_guard lock(clicks_->mutex);
+      for (const auto& [id, at] : clicks_->added) added.push_back(at);
+      removed = clicks_->removed;
+    }
+    if (!added.empty() || !removed.empty()) text = caseTextWithParticles(text, spec_, added, removed);
+    writeFileAtomically(path, "# " + spec_.name + ": " + options_.case_path + " with the window's edits\n" + text);
+    say("saved the parameters as " + path + (sets.empty() ? "" : " (" + std::to_string(sets.size()) + " edits)") +
+        (added.empty() && removed.empty()
+             ? ""
+             : ", " + std::to_string(added.size()) + " particle(s) added and " + std::to_string(removed.size()) +
+                   " body(ies) removed by clicks"));
   } catch (const std::exception& e) {
     say(std::string("save failed: ") + e.what());
   }
@@ -193,12 +233,31 @@ void GuiSession::dump(const std::string& path, double frame_rate) {
       q["position"] = vec(p.position);
       q["radius"] = p.radius;
       q["fixed"] = p.fixed;
+      q["temperature"] = p.temperature;
+      q["heat_rate"] = p.heat_rate;
       if (auto w = latticeToWindow ? latticeToWindow(0, p.position.x(), p.position.y()) : std::optional<Eigen::Vector2d>())
         q["window_pixel"] = vec(*w);
       particles.push_back(q);
     }
   }
   j["particles"] = particles;
+  // The bodies' thermal condition as the simulation holds it now (read on its thread).
+  auto bodies = std::make_shared<Json>(Json::array());
+  driver_->post([bodies](Simulation& sim) {
+    const BodyState& b = sim.bodies();
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      Json q = Json::object();
+      q["id"] = b.id[i];
+      q["thermal"] = b.thermal[i] == ThermalCondition::Dirichlet ? "dirichlet"
+                     : b.thermal[i] == ThermalCondition::Neumann ? "neumann"
+                                                                 : "none";
+      q["temperature"] = b.temperature[i];
+      q["heat_flux"] = b.heat_flux[i];
+      q["heat_rate"] = b.heat_rate[i];
+      bodies->push_back(q);
+    }
+  });
+  if (driver_->waitIdle(30.0)) j["bodies_in_effect"] = *bodies;
   // Window pixels of the field's corner nodes in view 0: left, top, right, bottom.
   if (const Snapshot* s = view_ ? view_->snapshot() : nullptr; s && latticeToWindow) {
     const auto a = latticeToWindow(0, 0, s->ny - 1), b = latticeToWindow(0, s->nx - 1, 0);

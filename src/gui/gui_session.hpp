@@ -7,6 +7,8 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <set>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +30,16 @@ struct GuiOptions {
 
 enum class ClickTool { Inspect, Add, Remove };
 
+// The particles clicks added (id -> place, lattice units) and the case's bodies they removed
+// since the last reset or rebuild, written by the changes on the simulation thread; "Save
+// case" writes them into the case file.
+struct ClickLedger {
+  std::mutex mutex;
+  long generation = 0;  // a reset or rebuild starts a new one: clicks of an older one are gone
+  std::map<int, Eigen::Vector2d> added;
+  std::set<int> removed;
+};
+
 class GuiSession {
  public:
   GuiSession(GuiOptions options, CaseSpec spec, LatticeSetup setup);
@@ -36,6 +48,9 @@ class GuiSession {
   const CaseSpec& spec() const { return spec_; }
   const LatticeSetup& setup() const { return setup_; }
   const std::vector<std::string>& edits() const { return edits_; }
+  // The features' lines of the units report (particles: contact time, sub-steps, Grashof ...)
+  // for the parameters in effect, redone after every accepted edit.
+  const std::string& featureLines() const { return feature_lines_; }
   SimDriver& driver() { return *driver_; }
 
   // "KEY=VALUE", checked as --set is; live, or through a rebuild that keeps the other
@@ -79,11 +94,14 @@ class GuiSession {
   CaseSpec spec_;
   LatticeSetup setup_;
   std::vector<std::string> edits_;  // the accepted edits, in order (after options_.sets)
+  std::string feature_lines_;
   std::unique_ptr<SimDriver> driver_;
   FieldView* view_ = nullptr;
   std::string message_;
   std::map<std::string, std::string> refused_;
   std::shared_ptr<SimNotes> notes_ = std::make_shared<SimNotes>();
+  std::shared_ptr<ClickLedger> clicks_ = std::make_shared<ClickLedger>();
+  void forgetClicks();
 };
 
 }  // namespace thermosed

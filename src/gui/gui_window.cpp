@@ -85,6 +85,10 @@ void GuiWindow::renderImGui() {
 
 void GuiWindow::present() { glfwSwapBuffers(window_); }
 
+void GuiWindow::sendKey(int glfw_key, bool press) {
+  ImGui_ImplGlfw_KeyCallback(window_, glfw_key, glfwGetKeyScancode(glfw_key), press ? GLFW_PRESS : GLFW_RELEASE, 0);
+}
+
 void GuiWindow::framebufferSize(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
 
 void GuiWindow::readBackBuffer(std::vector<std::uint8_t>& rgb, int& width, int& height) const {

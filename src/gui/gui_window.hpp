@@ -29,6 +29,9 @@ class GuiWindow {
   // The back buffer as RGB8, top row first (call after renderImGui, before present).
   void readBackBuffer(std::vector<std::uint8_t>& rgb, int& width, int& height) const;
   void framebufferSize(int& width, int& height) const;
+  // A key press or release (GLFW key code) handed to the same GLFW callback a real key
+  // reaches (ImGui's backend), so the next frame sees it as typed: how --script presses keys.
+  void sendKey(int glfw_key, bool press);
   GLFWwindow* handle() const { return window_; }
 
  private:

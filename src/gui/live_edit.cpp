@@ -1,6 +1,7 @@
 #include "gui/live_edit.hpp"
 
 #include "coupling/features.hpp"
+#include "coupling/live_particles.hpp"
 #include "input/case_file.hpp"
 
 namespace thermosed {
@@ -44,7 +45,7 @@ Run::Change liveChange(const LatticeConfig& next) {
 }
 
 EditOutcome evaluateEdit(const std::string& case_path, const std::vector<std::string>& sets, const std::string& edit,
-                         const LatticeSetup& current_setup) {
+                         const LatticeSetup& current_setup, const CaseSpec* current_spec) {
   EditOutcome out;
   std::vector<std::string> all = sets;
   all.push_back(edit);
@@ -61,10 +62,14 @@ EditOutcome evaluateEdit(const std::string& case_path, const std::vector<std::st
   // initial state are built once, so an edit of theirs rebuilds.
   const bool lattice_table = startsWith(key, "fluid.") || startsWith(key, "heat.") || startsWith(key, "boundary.") ||
                              startsWith(key, "run.") || startsWith(key, "render.") || startsWith(key, "output.");
-  std::string why = lattice_table ? rebuildReason(current_setup.lattice, out.setup.lattice) : key;
+  const bool particle_key = isLiveParticleKey(key);
+  std::string why = lattice_table ? rebuildReason(current_setup.lattice, out.setup.lattice)
+                    : particle_key ? (current_spec ? particleRebuildReason(*current_spec, out.spec) : key)
+                                   : key;
   // A new time step rescales every lattice speed and force the modules were built with
   // (particle gravity, prescribed motion): those are not live.
   if (why.empty() && out.setup.dt != current_setup.dt) why = "the time step dt";
+  out.particles_live = particle_key && why.empty();
   if (!why.empty()) {
     out.needs_rebuild = true;
     out.message = "changing " + why + " needs a rebuild: the run restarts from its initial state, other edits kept";

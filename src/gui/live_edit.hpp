@@ -4,7 +4,8 @@
 // converted to lattice units, so a refusal names the key and the reason (tau at or below
 // 1/2, Mach above run.max_mach, an unknown key) in the words of the case reader.
 // An accepted edit either applies between two steps (relaxation times, buoyancy, body force,
-// wall velocities and temperatures: liveChange) or needs a rebuild (anything else that
+// wall velocities and temperatures: liveChange; the particles' thermal condition and the
+// contact constants: coupling/live_particles) or needs a rebuild (anything else that
 // changes the lattice or the bodies, e.g. resolution), which keeps every other edit.
 #include <string>
 #include <vector>
@@ -18,14 +19,16 @@ namespace thermosed {
 struct EditOutcome {
   bool accepted = false;
   bool needs_rebuild = false;
+  bool particles_live = false;  // a particle thermal or contact edit: coupling/live_particles applies it
   std::string message;  // the refusal, or what a rebuild will do
   CaseSpec spec;        // the case with the edit (when accepted)
   LatticeSetup setup;
 };
 
 // `sets` are the edits in effect (the command line's --set first); `edit` is "KEY=VALUE".
+// `current_spec`, when given, is the case in effect (for the particle edits' checks).
 EditOutcome evaluateEdit(const std::string& case_path, const std::vector<std::string>& sets, const std::string& edit,
-                         const LatticeSetup& current_setup);
+                         const LatticeSetup& current_setup, const CaseSpec* current_spec = nullptr);
 
 // Empty when `next` differs from `now` only in what a running lattice can change; else the
 // first field that needs a rebuild ("domain.nx", "the boundary kinds", ...).

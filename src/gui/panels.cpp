@@ -1,10 +1,15 @@
 #include "gui/panels.hpp"
 
+#include "gui/view_region.hpp"
+#include "particles/contact_case_table.hpp"
+#include "particles/particle_case_table.hpp"
+
 #include <imgui.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <algorithm>
 #include <vector>
 
 namespace thermosed {
@@ -51,6 +56,27 @@ std::vector<ParamRow> parameterRows(const CaseSpec& s) {
     if (s.heat.enabled && b.thermal.kind == ThermalBoundaryKind::FixedTemperature)
       rows.push_back({base + ".temperature", sideName(side) + " T", number(b.thermal.temperature)});
   }
+  // The particles' thermal condition and the contact constants change live (coupling/live_particles).
+  if (const auto* list = s.extensions.find<particles::ParticleList>(); list && !list->particles.empty() && s.heat.enabled) {
+    const particles::ParticleSpec& p = list->particles.front();
+    const char* thermal = p.thermal == ThermalCondition::Dirichlet ? "\"dirichlet\""
+                          : p.thermal == ThermalCondition::Neumann ? "\"neumann\""
+                                                                   : "\"none\"";
+    rows.push_back({"particles.thermal", "particle thermal", thermal});
+    rows.push_back({"particles.temperature", "particle T", number(p.temperature)});
+    if (p.heat_flux_dimensionless)
+      rows.push_back({"particles.heat_flux_dimensionless", "particle q d/(k dT)", number(*p.heat_flux_dimensionless)});
+    else
+      rows.push_back({"particles.heat_flux", "particle q [lattice]", number(p.heat_flux.value_or(0.0))});
+  }
+  if (const auto* c = s.extensions.find<particles::ContactSpec>(); c && c->enabled) {
+    if (c->model == particles::ContactModel::SpringDashpot) rows.push_back({"contact.stiffness", "contact k_n", number(c->stiffness)});
+    if (c->model == particles::ContactModel::Hertz) rows.push_back({"contact.modulus", "contact E*", number(c->modulus)});
+    if (c->model != particles::ContactModel::Repulsion) {
+      rows.push_back({"contact.restitution", "contact e", number(c->restitution)});
+      rows.push_back({"contact.friction", "contact mu", number(c->friction)});
+    }
+  }
   rows.push_back({"domain.nx", "nx (rebuild)", std::to_string(s.nx)});
   rows.push_back({"domain.ny", "ny (rebuild)", std::to_string(s.ny)});
   return rows;
@@ -83,6 +109,7 @@ void unitsReport(const GuiSession& session) {
   ImGui::Text("tau_f %.5g  tau_g %.5g  Mach %.3g", u.lattice.tau_f, u.lattice.tau_g, u.mach);
   ImGui::Text("dt %.4g s  dx %.4g m", u.dt, u.dx);
   ImGui::Text("Re %.4g  Pr %.3g  Ra %.4g  Gr %.4g", u.reynolds, u.prandtl, u.rayleigh, u.grashof);
+  if (!session.featureLines().empty()) ImGui::TextUnformatted(session.featureLines().c_str());
 }
 
 void parameters(GuiSession& session, PanelState& state) {
@@ -108,7 +135,7 @@ void parameters(GuiSession& session, PanelState& state) {
     session.edit(state.edit);
 }
 
-void particles(GuiSession& session, PanelState& state) {
+void particlesPanel(GuiSession& session, PanelState& state) {
   int tool = static_cast<int>(session.tool);
   ImGui::RadioButton("inspect", &tool, 0);
   ImGui::SameLine();
@@ -138,7 +165,7 @@ void particles(GuiSession& session, PanelState& state) {
       }
 }
 
-void views(GuiSession& session, PanelState&) {
+void views(GuiSession& session, PanelState& state, Viewport& viewport) {
   const RenderSpec& r = session.spec().render;
   bool on[3];
   const char* names[3] = {"temperature", "vorticity", "speed"};
@@ -164,6 +191,46 @@ void views(GuiSession& session, PanelState&) {
   ImGui::SetNextItemWidth(140);
   if (ImGui::InputInt("trajectory length", &trail, 10, 100, ImGuiInputTextFlags_EnterReturnsTrue))
     session.edit("render.trajectory_length=" + std::to_string(std::max(0, trail)));
+
+  const char* maps[5] = {"default", "inferno", "viridis", "coolwarm", "grayscale"};
+  int m = 0;
+  for (int k = 1; k < 5; ++k)
+    if (r.colormap == maps[k]) m = k;
+  ImGui::SetNextItemWidth(140);
+  if (ImGui::Combo("colour map", &m, maps, 5)) session.edit(std::string("render.colormap=") + maps[m]);
+  if (const std::string why = session.refusal("render.colormap"); !why.empty()) ImGui::TextColored(kRed, "%s", why.c_str());
+
+  // Colour range per view shown: automatic, or fixed to the min and max typed (Enter applies).
+  const bool reload = state.ranges_seen != session.edits().size();
+  state.ranges_seen = session.edits().size();
+  const FieldView* view = session.view();
+  for (int k = 0; view && k < view->scene().viewCount(); ++k) {
+    const std::string field = view->scene().viewField(k);
+    if (field.empty()) continue;
+    const std::string key = "render." + field + "_range";
+    auto fixed = r.ranges.find(field);
+    bool on = fixed != r.ranges.end();
+    auto& buf = state.range_buffers[field];
+    if (reload || !on) buf = on ? fixed->second : view->scene().viewRange(k);
+    ImGui::PushID(field.c_str());
+    if (ImGui::Checkbox("fixed", &on)) session.edit(on ? key + "=[" + number(buf[0]) + ", " + number(buf[1]) + "]" : key + "=[]");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(180);
+    if (ImGui::InputScalarN((field + " range").c_str(), ImGuiDataType_Double, buf.data(), 2, nullptr, nullptr, "%.4g",
+                            ImGuiInputTextFlags_EnterReturnsTrue))
+      session.edit(key + "=[" + number(buf[0]) + ", " + number(buf[1]) + "]");
+    if (const std::string why = session.refusal(key); !why.empty()) {
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextColored(kRed, "%s", why.c_str());
+      ImGui::PopTextWrapPos();
+    }
+    ImGui::PopID();
+  }
+  if (ImGui::Button("Save view as region")) saveViewAsRegion(session, viewport);
+  if (r.region) {
+    ImGui::SameLine();
+    if (ImGui::Button("Whole domain")) session.edit("render.region=[]");
+  }
 }
 
 // Called every frame, so the history grows with the Plots header closed too.
@@ -258,8 +325,8 @@ void drawPanels(GuiSession& session, PanelState& state, Viewport& viewport, cons
       ImGui::TextDisabled("(move over the field)");
     }
   }
-  if (ImGui::CollapsingHeader("Particles")) particles(session, state);
-  if (ImGui::CollapsingHeader("Views")) views(session, state);
+  if (ImGui::CollapsingHeader("Particles")) particlesPanel(session, state);
+  if (ImGui::CollapsingHeader("Views")) views(session, state, viewport);
   collectPlots(session, state);
   if (ImGui::CollapsingHeader("Plots")) plots(state);
   if (ImGui::CollapsingHeader("Save", ImGuiTreeNodeFlags_DefaultOpen)) saves(session, state);

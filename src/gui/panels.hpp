@@ -1,7 +1,9 @@
 #pragma once
 // The ImGui panels beside the field: run controls and readout, parameters with their
 // refusals, particles, views, saves, live plots and the help with the shortcuts.
+#include <array>
 #include <deque>
+#include <map>
 #include <string>
 
 #include "gui/gui_session.hpp"
@@ -24,6 +26,9 @@ struct PanelState {
   std::deque<float> kinetic_energy, max_mach;  // live plots, one point per diagnostics refresh
   long last_plot_step = -1;
   int row_count = 5;
+  // Views: the min and max typed for each field's fixed colour range, reloaded after an edit.
+  std::map<std::string, std::array<double, 2>> range_buffers;
+  std::size_t ranges_seen = static_cast<std::size_t>(-1);
 };
 
 // Handles the keyboard shortcuts (space, n, s, r, f, h) when no text field has the keyboard.

@@ -19,11 +19,18 @@ const std::map<std::string, Verb>& verbs() {
       {"set", {-1, false}},       {"step", {1, true}},       {"play", {0, false}},  {"pause", {0, false}},
       {"reset", {0, false}},      {"wait", {1, true}},       {"frames", {1, true}}, {"tool", {1, false}},
       {"click", {2, true}},       {"screenshot", {1, false}}, {"export", {1, false}}, {"save-case", {1, false}},
-      {"dump", {1, false}},       {"quit", {0, false}}};
+      {"dump", {1, false}},       {"quit", {0, false}},       {"key", {1, false}},   {"save-region", {0, false}}};
   return v;
 }
 
 }  // namespace
+
+int scriptKeyCode(const std::string& name) {
+  // GLFW key codes: GLFW_KEY_SPACE is 32 and the letters are their upper-case ASCII codes.
+  if (name == "space") return 32;
+  if (name.size() == 1 && std::string("srnfh").find(name[0]) != std::string::npos) return std::toupper(name[0]);
+  return -1;
+}
 
 std::vector<ScriptAction> loadScript(const std::string& path) {
   std::ifstream in(path);
@@ -60,6 +67,8 @@ std::vector<ScriptAction> loadScript(const std::string& path) {
           }
           if (used != w.size() || v < 0) throw std::runtime_error(where() + "'" + w + "' is not a non-negative number");
         }
+      if (a.verb == "key" && scriptKeyCode(a.args[0]) < 0)
+        throw std::runtime_error(where() + "'" + a.args[0] + "': expected space, s, r, n, f or h");
       if (a.verb == "tool" && a.args[0] != "add" && a.args[0] != "remove" && a.args[0] != "inspect")
         throw std::runtime_error(where() + "'" + a.args[0] + "': expected add, remove or inspect");
     }

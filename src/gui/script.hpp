@@ -13,6 +13,8 @@
 //   export DIR          the current state as VTK files
 //   save-case FILE      the current parameters as a case file
 //   dump FILE           what the window knows, as JSON (step, parameters in effect, diagnostics, particles, messages)
+//   key NAME            a key press (space, s, r, n, f, h) through the window's own keyboard path
+//   save-region         the Views panel's "Save view as region"
 //   quit
 #include <string>
 #include <vector>
@@ -24,6 +26,9 @@ struct ScriptAction {
   std::vector<std::string> args;
   int line = 0;
 };
+
+// The GLFW key code of a `key` action's NAME, or -1.
+int scriptKeyCode(const std::string& name);
 
 // Throws std::runtime_error "FILE:LINE: ..." for an unknown action or a wrong argument.
 std::vector<ScriptAction> loadScript(const std::string& path);

@@ -21,6 +21,7 @@ void ScriptPlayer::beforeRender(GuiSession& session, Viewport& viewport, double 
     }
     frames_to_wait_ = 1;
   };
+  if (std::exchange(settle_key_, false)) settle();
   while (next_ < actions_.size() && frames_to_wait_ == 0 && !quit_) {
     const ScriptAction& a = actions_[next_++];
     const auto num = [&](int k) { return std::stod(a.args[static_cast<std::size_t>(k)]); };
@@ -65,6 +66,15 @@ void ScriptPlayer::beforeRender(GuiSession& session, Viewport& viewport, double 
       driver.waitIdle(60.0);
       session.pollNotes();
       session.dump(a.args[0], frame_rate);
+    } else if (a.verb == "key") {
+      // Pressed before the next frame and released before the one after, as a typed key is;
+      // the action after it waits for what the key started.
+      key_ = scriptKeyCode(a.args[0]);
+      frames_to_wait_ = 2;
+      settle_key_ = true;
+    } else if (a.verb == "save-region") {
+      saveViewAsRegion(session, viewport);
+      settle();
     } else if (a.verb == "quit") {
       quit_ = true;
     }

@@ -17,6 +17,9 @@ class Viewport {
   // Returns the lattice point under a left click on the image, if there was one.
   std::optional<LatticePick> draw(FieldView& view);
   void fit() { zoom_ = 1.0, cx_ = cy_ = 0.5; }
+  // The window rect the image fills at the last draw: top-left corner and size.
+  Eigen::Vector2d origin() const { return origin_; }
+  Eigen::Vector2d size() const { return size_; }
   double zoom() const { return zoom_; }
 
   // Window pixel -> texture pixel and back, with the zoom and pan of the last draw.

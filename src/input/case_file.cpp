@@ -814,6 +814,36 @@ void parseRenderTable(TableReader& t, CaseSpec& spec) {
   t.readNonNegative("trajectory_length", r.trajectory_length);
   t.readChoice("particle_color", r.particle_color, {"temperature", "heat_rate", "fixed"});
   t.read("glyphs", r.glyphs);
+  if (t.readChoice("colormap", r.colormap, {"default", "inferno", "viridis", "coolwarm", "grayscale"}) &&
+      r.colormap == "default")
+    r.colormap.clear();
+  for (const char* field : {"temperature", "vorticity", "speed"}) {
+    const std::string key = std::string(field) + "_range";
+    std::vector<double> v;
+    if (!t.read(key, v) || v.empty()) continue;  // [] is "automatic", so that an edit can undo a fixed range
+    if (v.size() != 2 || !(v[1] > v[0])) t.fail(key, "must be [lo, hi] with hi > lo (or [] for automatic)");
+    r.ranges[field] = {v[0], v[1]};
+  }
+  std::vector<double> region;
+  if (t.read("region", region) && !region.empty()) {
+    // Case length units: metres with domain.dx (node i at i dx), else nodes; the walls lie half
+    // a node outside the first and last nodes.
+    const double unit = spec.dx > 0 ? spec.dx : 1.0;
+    const char* units = spec.dx > 0 ? " m" : " nodes";
+    if (region.size() != 4) t.fail("region", "must be [x0, y0, x1, y1]");
+    if (!(region[2] > region[0]) || !(region[3] > region[1]))
+      t.fail("region", "must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0");
+    const double lo_x = -0.5 * unit, hi_x = (spec.nx - 0.5) * unit, lo_y = -0.5 * unit, hi_y = (spec.ny - 0.5) * unit;
+    const double slack = 1e-9 * unit * std::max(spec.nx, spec.ny);  // a region saved from the window's view
+    if (region[0] < lo_x - slack || region[2] > hi_x + slack || region[1] < lo_y - slack || region[3] > hi_y + slack) {
+      std::ostringstream why;
+      why << "lies outside the domain [" << lo_x << ", " << lo_y << ", " << hi_x << ", " << hi_y << "]" << units
+          << " (walls half a node outside the first and last nodes)";
+      t.fail("region", why.str());
+    }
+    r.region = std::array<double, 4>{std::max(region[0] / unit, -0.5), std::max(region[1] / unit, -0.5),
+                                     std::min(region[2] / unit, spec.nx - 0.5), std::min(region[3] / unit, spec.ny - 0.5)};
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -952,6 +982,14 @@ void renderJson(const CaseSpec& s, Json& j) {
   o["trajectory_length"] = r.trajectory_length;
   o["particle_color"] = r.particle_color;
   o["glyphs"] = r.glyphs;
+  o["colormap"] = r.colormap.empty() ? std::string("default") : r.colormap;
+  for (const auto& [field, range] : r.ranges) o[field + "_range"] = Json(Json::Array{Json(range[0]), Json(range[1])});
+  if (r.region) {
+    const double unit = s.dx > 0 ? s.dx : 1.0;
+    Json a = Json::array();
+    for (double v : *r.region) a.push_back(v * unit);
+    o["region"] = a;
+  }
 }
 
 // ---------------------------------------------------------------------------------------

@@ -104,6 +104,15 @@ struct RenderSpec {
   int trajectory_length = 200;                     // [render].trajectory_length
   std::string particle_color = "temperature";      // [render].particle_color = "temperature"|"heat_rate"|"fixed"
   bool glyphs = false;                             // [render].glyphs
+  // [render].colormap: one map for every view ("inferno"|"viridis"|"coolwarm"|"grayscale");
+  // "" (or "default") keeps each field's own: inferno temperature, viridis speed, coolwarm vorticity.
+  std::string colormap;
+  // [render].temperature_range, .vorticity_range, .speed_range = [lo, hi] in the colour bar's
+  // units: a fixed colour range for that field (absent or [] : automatic).
+  std::map<std::string, std::array<double, 2>> ranges;
+  // [render].region = [x0, y0, x1, y1]: the part of the domain frames show, given in the case's
+  // length units (metres with domain.dx, else nodes) and stored here in nodes.
+  std::optional<std::array<double, 4>> region;
 };
 
 // Where a key's value came from, so that checks after parsing (unit conversion, a

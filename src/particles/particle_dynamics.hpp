@@ -27,6 +27,13 @@ class ParticleDynamics final : public SimulationModule {
   void loadState(ByteReader& in) override;
 
   const ParticleMotion& motion() const { return motion_; }
+  const ParticleMotionConfig& config() const { return config_; }
+  // New contact law, walls and sub-stepping between two steps (a live edit of [contact]);
+  // the step count, the overlap record and the tangential springs carry on.
+  void setConfig(const ParticleMotionConfig& config) {
+    config_ = config;
+    motion_.setConfig(config);
+  }
 
  private:
   ParticleMotion motion_;

@@ -12,6 +12,14 @@ namespace thermosed::particles {
 ParticleMotion::ParticleMotion(const ParticleMotionConfig& config)
     : config_(config), dem_(config.law, config.domain) {}
 
+void ParticleMotion::setConfig(const ParticleMotionConfig& config) {
+  DemIntegrator next(config.law, config.domain);
+  next.history() = dem_.history();
+  dem_ = std::move(next);
+  config_ = config;
+  substeps_ = 0;
+}
+
 void ParticleMotion::advance(BodyState& bodies) {
   ++steps_;
   free_.clear();

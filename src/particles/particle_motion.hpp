@@ -36,6 +36,11 @@ class ParticleMotion {
   // angle and angular velocity.
   void advance(BodyState& bodies);
 
+  // Another law, box or sub-stepping from the next step on; the sub-step count is derived
+  // again (when config.substeps is 0) and the tangential springs of touching pairs are kept.
+  // Throws std::invalid_argument for an invalid law, leaving the motion as it was.
+  void setConfig(const ParticleMotionConfig& config);
+
   const DemStepReport& lastReport() const { return report_; }
   int substeps() const { return substeps_; }
   // The first overlap beyond max_overlap: "step N: discs 3 and 7 overlap by 23% of the

@@ -41,6 +41,10 @@ std::array<double, 3> colorAt(ColorMap map, double t) {
     case ColorMap::Inferno: return interpolate(kInferno, t);
     case ColorMap::Viridis: return interpolate(kViridis, t);
     case ColorMap::CoolWarm: return interpolate(kCoolWarm, t);
+    case ColorMap::Grayscale: {
+      const double g = std::clamp(std::isnan(t) ? 0.0 : t, 0.0, 1.0);
+      return {g, g, g};
+    }
   }
   return {0, 0, 0};
 }
@@ -55,7 +59,12 @@ ColorMap colorMapFromName(const std::string& name) {
   if (name == "inferno") return ColorMap::Inferno;
   if (name == "viridis") return ColorMap::Viridis;
   if (name == "coolwarm") return ColorMap::CoolWarm;
-  throw std::invalid_argument("unknown colour map \"" + name + "\" (inferno, viridis, coolwarm)");
+  if (name == "grayscale") return ColorMap::Grayscale;
+  throw std::invalid_argument("unknown colour map \"" + name + "\" (inferno, viridis, coolwarm, grayscale)");
+}
+
+ColorMap defaultColorMap(const std::string& field) {
+  return field == "temperature" ? ColorMap::Inferno : field == "speed" ? ColorMap::Viridis : ColorMap::CoolWarm;
 }
 
 }  // namespace thermosed

@@ -10,6 +10,7 @@ enum class ColorMap {
   Inferno,   // temperature: perceptually uniform, dark = cold, bright = hot
   Viridis,   // speed
   CoolWarm,  // vorticity, heat rate: diverging, neutral grey at the centre (Moreland 2009)
+  Grayscale, // black to white, linear in each channel (ParaView's "Grayscale")
 };
 
 // The colour (components 0..1) at t in [0, 1]; t is clamped.
@@ -17,7 +18,9 @@ std::array<double, 3> colorAt(ColorMap map, double t);
 // Same, as 8-bit RGB, rounded as the lookup tables store it.
 std::array<int, 3> colorAt8(ColorMap map, double t);
 
-// Parses "inferno" | "viridis" | "coolwarm"; throws std::invalid_argument otherwise.
+// Parses "inferno" | "viridis" | "coolwarm" | "grayscale"; throws std::invalid_argument otherwise.
 ColorMap colorMapFromName(const std::string& name);
+// The map a field is drawn in unless [render].colormap names one.
+ColorMap defaultColorMap(const std::string& field);
 
 }  // namespace thermosed

@@ -47,7 +47,7 @@ constexpr int kTopMargin = 30, kBottomMargin = 62, kSideMargin = 10;
 constexpr double kBackground[3] = {0.075, 0.082, 0.098};
 constexpr double kTextColor[3] = {0.90, 0.91, 0.93};
 // Depth order in a 2D scene: field, then trails, arrows, then particles nearest the camera.
-constexpr double kZTrails = 0.1, kZGlyphs = 0.2, kZParticles = 0.3, kCameraZ = 100.0;
+constexpr double kZTrails = 0.1, kZGlyphs = 0.2, kZParticles = 0.3, kZMask = 0.4, kCameraZ = 100.0;
 
 bool isPhysical(const Snapshot& s) { return s.dx != 1.0 || s.dt != 1.0; }
 
@@ -143,6 +143,11 @@ struct ViewState {
   vtkNew<vtkTextActor> title;
   vtkNew<vtkTextActor> unit;  // the colour bar's quantity and unit, left of the bar
   vtkNew<vtkDoubleArray> ticks;
+  // With a region: background-coloured bands over whatever the field, trails and particles
+  // drew outside it, nearer the camera than they are; the labels (overlay) draw over them.
+  vtkNew<vtkPolyData> mask;
+  vtkNew<vtkPolyDataMapper> mask_mapper;
+  vtkNew<vtkActor> mask_actor;
   std::string tick_format;
   ColorMap map = ColorMap::Inferno;
   double lo = 0, hi = 1;            // the data's smoothed range
@@ -157,9 +162,15 @@ struct ViewState {
 
 void SceneOptions::validate() const {
   if (views.empty()) throw std::invalid_argument("[render].views is empty");
+  auto isField = [](const std::string& v) { return v == "temperature" || v == "vorticity" || v == "speed"; };
   for (const auto& v : views)
-    if (v != "temperature" && v != "vorticity" && v != "speed")
-      throw std::invalid_argument("unknown render view \"" + v + "\" (temperature, vorticity, speed)");
+    if (!isField(v)) throw std::invalid_argument("unknown render view \"" + v + "\" (temperature, vorticity, speed)");
+  if (!colormap.empty()) colorMapFromName(colormap);
+  for (const auto& [field, r] : ranges)
+    if (!isField(field) || !(r[1] > r[0]))
+      throw std::invalid_argument("bad [render]." + field + "_range (a field's [lo, hi] with hi > lo)");
+  if (region && (!((*region)[2] > (*region)[0]) || !((*region)[3] > (*region)[1])))
+    throw std::invalid_argument("bad [render].region (x1 > x0 and y1 > y0 wanted)");
   if (particle_color != "temperature" && particle_color != "heat_rate" && particle_color != "fixed")
     throw std::invalid_argument("unknown [render].particle_color \"" + particle_color +
                                 "\" (temperature, heat_rate, fixed)");
@@ -170,6 +181,9 @@ SceneOptions SceneOptions::fromRenderSpec(const RenderSpec& spec) {
   o.views = spec.views;
   o.particle_color = spec.particle_color;
   o.glyphs = spec.glyphs;
+  o.colormap = spec.colormap;
+  o.ranges = spec.ranges;
+  o.region = spec.region;
   o.validate();
   return o;
 }
@@ -257,9 +271,7 @@ struct ScenePipeline::Impl {
     v.rgb->SetName("field_colors");
     v.rgb->SetNumberOfComponents(3);
     v.image->GetPointData()->SetScalars(v.rgb);
-    v.map = v.wanted == "temperature" ? ColorMap::Inferno
-            : v.wanted == "speed"     ? ColorMap::Viridis
-                                      : ColorMap::CoolWarm;
+    v.map = mapFor(v.wanted);
     fillLut(v.lut, v.map);
     // The colours are looked up here, in the pass that reads the snapshot, and reach the
     // texture as 8-bit RGB: vtkImageMapToColors cost a float copy of the field, a second pass
@@ -283,6 +295,15 @@ struct ScenePipeline::Impl {
     v.renderer->AddActor(trail_actor);
     v.renderer->AddActor(arrow_actor);
     v.renderer->AddActor(particle_actor);
+
+    v.mask_mapper->SetInputData(v.mask);
+    v.mask_mapper->ScalarVisibilityOff();
+    v.mask_actor->SetMapper(v.mask_mapper);
+    v.mask_actor->GetProperty()->SetColor(kBackground[0], kBackground[1], kBackground[2]);
+    v.mask_actor->GetProperty()->LightingOff();
+    v.mask_actor->SetPosition(0, 0, kZMask);
+    v.mask_actor->SetVisibility(false);
+    v.renderer->AddActor(v.mask_actor);
 
     v.bar->SetLookupTable(v.lut);
     v.bar->SetOrientationToHorizontal();
@@ -388,10 +409,47 @@ struct ScenePipeline::Impl {
     arrow_actor->SetVisibility(false);
   }
 
+  ColorMap mapFor(const std::string& field) const {
+    return options.colormap.empty() ? defaultColorMap(field) : colorMapFromName(options.colormap);
+  }
+
+  // What the views show, lattice units: the region, or the domain with whole border cells.
+  std::array<double, 4> extent() const {
+    if (options.region) return *options.region;
+    return {-0.5, -0.5, nx - 0.5, ny - 0.5};
+  }
+
+  // Background bands over view v outside the lattice rect [l, r] x [b, t] (world units).
+  static void setMask(ViewState& v, double l, double r, double b, double t) {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> cells;
+    // The viewport's world extent, one pixel more all round.
+    const double x_lo = v.focal_x - v.world_per_pixel * (v.pw / 2.0 + 1), x_hi = v.focal_x + v.world_per_pixel * (v.pw / 2.0 + 1);
+    const double y_lo = v.focal_y - v.world_per_pixel * (v.ph / 2.0 + 1), y_hi = v.focal_y + v.world_per_pixel * (v.ph / 2.0 + 1);
+    auto band = [&](double x0, double y0, double x1, double y1) {
+      if (!(x1 > x0) || !(y1 > y0)) return;
+      const vtkIdType first = points->GetNumberOfPoints();
+      points->InsertNextPoint(x0, y0, 0);
+      points->InsertNextPoint(x1, y0, 0);
+      points->InsertNextPoint(x1, y1, 0);
+      points->InsertNextPoint(x0, y1, 0);
+      const vtkIdType ids[4] = {first, first + 1, first + 2, first + 3};
+      cells->InsertNextCell(4, ids);
+    };
+    band(x_lo, y_lo, x_hi, b);
+    band(x_lo, t, x_hi, y_hi);
+    band(x_lo, b, l, t);
+    band(r, b, x_hi, t);
+    v.mask->SetPoints(points);
+    v.mask->SetPolys(cells);
+    v.mask->Modified();
+  }
+
   // Chooses rows x columns for the views so that the domain is drawn as large as possible.
   void layout() {
     const int n = static_cast<int>(views.size());
-    const double dw = std::max(nx, 1), dh = std::max(ny, 1);  // domain size with whole border cells
+    const std::array<double, 4> ext = extent();
+    const double dw = ext[2] - ext[0], dh = ext[3] - ext[1];  // shown size, with whole border cells
     int best_rows = 1;
     double best_scale = -1;
     for (int rows = 1; rows <= n; ++rows) {
@@ -416,9 +474,9 @@ struct ScenePipeline::Impl {
       v.quad->SetOrigin(-0.5, -0.5, 0.0);
       v.quad->SetPoint1(nx - 0.5, -0.5, 0.0);
       v.quad->SetPoint2(-0.5, ny - 0.5, 0.0);
-      v.focal_x = (nx - 1) / 2.0;
-      // Centre the domain in the space between the title row and the colour bar.
-      v.focal_y = (ny - 1) / 2.0 - v.world_per_pixel * (kBottomMargin - kTopMargin) / 2.0;
+      v.focal_x = (ext[0] + ext[2]) / 2.0;
+      // Centre the domain (or region) in the space between the title row and the colour bar.
+      v.focal_y = (ext[1] + ext[3]) / 2.0 - v.world_per_pixel * (kBottomMargin - kTopMargin) / 2.0;
       vtkCamera* cam = v.renderer->GetActiveCamera();
       cam->SetFocalPoint(v.focal_x, v.focal_y, 0);
       cam->SetPosition(v.focal_x, v.focal_y, kCameraZ);
@@ -428,8 +486,10 @@ struct ScenePipeline::Impl {
 
       // Title row just above the drawn field and colour bar just below it, so that a
       // wide domain does not leave them stranded at the edges of a tall viewport.
-      const double field_top = v.ph / 2.0 + (ny - 0.5 - v.focal_y) / v.world_per_pixel;
-      const double field_bottom = v.ph / 2.0 + (-0.5 - v.focal_y) / v.world_per_pixel;
+      const double field_top = v.ph / 2.0 + (ext[3] - v.focal_y) / v.world_per_pixel;
+      const double field_bottom = v.ph / 2.0 + (ext[1] - v.focal_y) / v.world_per_pixel;
+      v.mask_actor->SetVisibility(options.region.has_value());
+      if (options.region) setMask(v, ext[0], ext[2], ext[1], ext[3]);
       const double title_y = std::min(v.ph - 6.0, field_top + kTopMargin - 6.0);
       const double bar_y = std::max(1.0, field_bottom - kBottomMargin + 1.0);
       v.bar->SetPosition(0.22, bar_y / v.ph);
@@ -459,7 +519,7 @@ struct ScenePipeline::Impl {
       v.shown = shown;
       v.has_range = false;
       if (!shown.empty()) {
-        v.map = shown == "temperature" ? ColorMap::Inferno : shown == "speed" ? ColorMap::Viridis : ColorMap::CoolWarm;
+        v.map = mapFor(shown);
         fillLut(v.lut, v.map);
       }
     }
@@ -549,7 +609,10 @@ struct ScenePipeline::Impl {
       lo = shown == "temperature" ? lo - pad : (shown == "vorticity" ? -pad : 0.0);
       hi = hi + pad;
     }
-    setRange(v, lo, hi);
+    if (auto fixed = options.ranges.find(shown); fixed != options.ranges.end())
+      setFixedRange(v, fixed->second[0], fixed->second[1]);
+    else
+      setRange(v, lo, hi);
     const ColorTable table = colorTable(v);
     if (options.cpu_field_pixels) {
       FieldPlacement where;
@@ -642,6 +705,18 @@ struct ScenePipeline::Impl {
     v.bar->Modified();
   }
 
+  // [render].<field>_range: the bar and the colours span exactly [lo, hi]; values beyond it
+  // take the end colours.
+  static void setFixedRange(ViewState& v, double lo, double hi) {
+    if (v.has_range && v.bar_lo == lo && v.bar_hi == hi) return;
+    v.has_range = true;
+    v.lo = v.bar_lo = lo, v.hi = v.bar_hi = hi;
+    v.lut->SetTableRange(lo, hi);
+    niceTicks(lo, hi, v.ticks, v.tick_format);
+    v.bar->SetLabelFormat(v.tick_format.c_str());
+    v.bar->Modified();
+  }
+
   const ViewState* viewShowing(const std::string& field) const {
     for (const auto& v : views)
       if (v->shown == field && v->has_range) return v.get();
@@ -657,7 +732,7 @@ struct ScenePipeline::Impl {
     particle_colors->SetNumberOfTuples(n);
     // Colour scale: the temperature view's range when there is one, so a disc and the
     // fluid around it compare directly; else the particles' own spread.
-    ColorMap map = ColorMap::Inferno;
+    ColorMap map = mapFor("temperature");
     double lo = 0, hi = 1;
     const std::string& mode = options.particle_color;
     if (mode == "temperature") {
@@ -792,6 +867,8 @@ std::array<double, 2> ScenePipeline::viewRange(int k) const {
   return {impl_->views.at(k)->bar_lo, impl_->views.at(k)->bar_hi};
 }
 double ScenePipeline::lastUpdateMs() const { return impl_->update_ms; }
+
+std::array<double, 4> ScenePipeline::shownExtent() const { return impl_->extent(); }
 
 std::array<double, 2> ScenePipeline::latticeToPixel(int k, double x, double y) const {
   const ViewState& v = *impl_->views.at(k);

@@ -8,7 +8,9 @@
 // values (velocity * dx/dt, vorticity / dt, temperature as given). Everything here
 // must run on the thread that owns the OpenGL context.
 #include <array>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,15 @@ struct SceneOptions {
   // fast path on a software renderer with the fixed 2D layout. Off: a textured quad,
   // what a GPU draws best.
   bool cpu_field_pixels = true;
+  // One colour map for every view ("inferno" | "viridis" | "coolwarm" | "grayscale"); "" keeps
+  // each field's own (colormap.hpp defaultColorMap).
+  std::string colormap;
+  // Fixed colour-bar range of a field ("temperature", "vorticity", "speed"), in the bar's
+  // units; a field not listed gets round limits around its data.
+  std::map<std::string, std::array<double, 2>> ranges;
+  // The part of the domain drawn, {x0, y0, x1, y1} in lattice units, aspect kept; none: all
+  // of it, [-0.5, nx - 0.5] x [-0.5, ny - 0.5].
+  std::optional<std::array<double, 4>> region;
 
   // Throws std::invalid_argument for unknown view or colour names.
   static SceneOptions fromRenderSpec(const RenderSpec& spec);
@@ -54,6 +65,9 @@ class ScenePipeline {
   // Where lattice point (x, y) is drawn in view k: pixel column from the left and
   // row from the top of the frame (pixel centres at .5).
   std::array<double, 2> latticeToPixel(int k, double x, double y) const;
+  // The part of the domain view k shows, {x0, y0, x1, y1} in lattice units (the region, or
+  // the whole domain with its border cells).
+  std::array<double, 4> shownExtent() const;
   // CPU time of the last update() in milliseconds (building arrays, mapping colours).
   double lastUpdateMs() const;
 
