@@ -174,7 +174,7 @@ void GuiSession::saveCase(const std::string& path) {
   sets.insert(sets.end(), edits_.begin(), edits_.end());
   try {
     if (auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
-    std::string text = caseTextWithSets(options_.case_path, sets);
+    std::string text = caseTextWithSets(options_.case_path, sets, &caseSchema());
     std::vector<Eigen::Vector2d> added;
     std::set<int> removed;
     {
@@ -274,6 +274,7 @@ void GuiSession::dump(const std::string& path, double frame_rate) {
   for (const auto& [k, v] : refused_) refused[k] = v;
   j["refused"] = refused;
   j["message"] = message_;
+  j["feature_report"] = feature_lines_;
   try {
     writeFileAtomically(path, j.dump() + "\n");
   } catch (const std::exception& e) {

@@ -14,6 +14,7 @@
 //   save-case FILE      the current parameters as a case file
 //   dump FILE           what the window knows, as JSON (step, parameters in effect, diagnostics, particles, messages)
 //   key NAME            a key press (space, s, r, n, f, h) through the window's own keyboard path
+//   zoom F X Y          zoom the view by F about window pixel (X, Y), as the mouse wheel does
 //   save-region         the Views panel's "Save view as region"
 //   quit
 #include <string>

@@ -72,6 +72,9 @@ void ScriptPlayer::beforeRender(GuiSession& session, Viewport& viewport, double 
       key_ = scriptKeyCode(a.args[0]);
       frames_to_wait_ = 2;
       settle_key_ = true;
+    } else if (a.verb == "zoom") {
+      viewport.zoomAbout({num(1), num(2)}, num(0));
+      frames_to_wait_ = 1;
     } else if (a.verb == "save-region") {
       saveViewAsRegion(session, viewport);
       settle();

@@ -30,6 +30,16 @@ std::optional<LatticePick> Viewport::pick(const FieldView& view, const Eigen::Ve
   return view.pick(t.x(), t.y());
 }
 
+void Viewport::zoomAbout(const Eigen::Vector2d& w, double factor) {
+  // The texture point under w stays under it.
+  const Eigen::Vector2d before = windowToTexture(w).cwiseQuotient(texture_);
+  zoom_ = std::clamp(zoom_ * factor, 1.0, 64.0);
+  const Eigen::Vector2d after = windowToTexture(w).cwiseQuotient(texture_);
+  const double lim = 0.5 / zoom_;  // keep the crop inside the texture
+  cx_ = std::clamp(cx_ + before.x() - after.x(), lim, 1.0 - lim);
+  cy_ = std::clamp(cy_ + before.y() - after.y(), lim, 1.0 - lim);
+}
+
 std::optional<LatticePick> Viewport::draw(FieldView& view) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const int w = std::max(16, static_cast<int>(avail.x)), h = std::max(16, static_cast<int>(avail.y));
@@ -48,14 +58,7 @@ std::optional<LatticePick> Viewport::draw(FieldView& view) {
   const Eigen::Vector2d mouse(io.MousePos.x, io.MousePos.y);
   hovered_ = hovered ? pick(view, mouse) : std::nullopt;
   if (!hovered) return std::nullopt;
-  if (io.MouseWheel != 0.0f) {
-    // Zoom about the cursor: the texture point under it stays under it.
-    const Eigen::Vector2d before = windowToTexture(mouse).cwiseQuotient(texture_);
-    zoom_ = std::clamp(zoom_ * (io.MouseWheel > 0 ? 1.25 : 0.8), 1.0, 64.0);
-    const Eigen::Vector2d after = windowToTexture(mouse).cwiseQuotient(texture_);
-    cx_ += before.x() - after.x();
-    cy_ += before.y() - after.y();
-  }
+  if (io.MouseWheel != 0.0f) zoomAbout(mouse, io.MouseWheel > 0 ? 1.25 : 0.8);
   if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {
     cx_ -= io.MouseDelta.x / size_.x() / zoom_;
     cy_ -= io.MouseDelta.y / size_.y() / zoom_;

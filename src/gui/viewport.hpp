@@ -21,6 +21,9 @@ class Viewport {
   Eigen::Vector2d origin() const { return origin_; }
   Eigen::Vector2d size() const { return size_; }
   double zoom() const { return zoom_; }
+  // Zooms by `factor` (the total zoom kept within 1 ... 64) keeping the texture point under
+  // window pixel `w` where it is: what the mouse wheel does.
+  void zoomAbout(const Eigen::Vector2d& w, double factor);
 
   // Window pixel -> texture pixel and back, with the zoom and pan of the last draw.
   Eigen::Vector2d windowToTexture(const Eigen::Vector2d& w) const;

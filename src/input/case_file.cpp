@@ -1115,7 +1115,8 @@ void applySet(toml::table& root, const std::string& arg, ParseContext& ctx) {
 // ---------------------------------------------------------------------------------------
 // loadCase
 
-std::string caseTextWithSets(const std::string& path, const std::vector<std::string>& sets) {
+std::string caseTextWithSets(const std::string& path, const std::vector<std::string>& sets,
+                             const CaseSchema* features) {
   std::ifstream in(path);
   if (!in) throw CaseError(path, 0, "", "", "cannot read the case file");
   std::stringstream text;
@@ -1131,9 +1132,34 @@ std::string caseTextWithSets(const std::string& path, const std::vector<std::str
   ctx.file = path;
   ctx.spec = &spec;
   for (const auto& s : sets) applySet(root, s, ctx);
-  std::ostringstream out;
-  out << toml::toml_formatter(root) << "\n";
-  return out.str();
+  auto text_of = [&] {
+    std::ostringstream out;
+    out << toml::toml_formatter(root) << "\n";
+    return out.str();
+  };
+  if (!features) return text_of();
+  // Each round wraps one such word; a case has only a few list keys.
+  for (int round = 0; round < 64; ++round) {
+    const std::string out = text_of();
+    try {
+      parseCaseText(out, path, {}, *features);
+      return out;
+    } catch (const CaseError& e) {
+      toml::node* node = nullptr;
+      if (e.problem().find("array of strings") != std::string::npos)
+        node = root.at_path(e.key()).node();
+      auto* word = node ? node->as_string() : nullptr;
+      if (!word) throw;
+      toml::array list{word->get()};
+      // The word's table: everything before the key's last dot.
+      const auto dot = e.key().rfind('.');
+      toml::node* parent = dot == std::string::npos ? static_cast<toml::node*>(&root) : root.at_path(e.key().substr(0, dot)).node();
+      toml::table* table = parent ? parent->as_table() : nullptr;
+      if (!table) throw;
+      table->insert_or_assign(e.key().substr(dot + 1), std::move(list));
+    }
+  }
+  return text_of();
 }
 
 CaseSpec parseCaseText(const std::string& text, const std::string& source_name, const std::vector<std::string>& sets,

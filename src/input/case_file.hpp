@@ -88,7 +88,11 @@ CaseSpec parseCaseText(const std::string& text, const std::string& source_name,
 // The case file's TOML with the --set overrides written into it (toml++'s formatting,
 // comments dropped): a case file that reproduces the run from its start. Throws CaseError
 // for an unreadable file or a malformed override; the result is not validated (loadCase is).
-std::string caseTextWithSets(const std::string& path, const std::vector<std::string>& sets);
+// With `features` given, the text is read back with them: a single word that --set takes as a
+// one-element list (output.fields=temperature) is written as that list, since a file must
+// give the list itself; any other CaseError of the text is thrown.
+std::string caseTextWithSets(const std::string& path, const std::vector<std::string>& sets,
+                             const CaseSchema* features = nullptr);
 
 // Throws CaseError for `dotted_key` of a parsed case, located through spec.origins
 // (for checks after parsing: unit conversion, a feature's cross-table checks).

@@ -5,79 +5,18 @@
 #include <gtest/gtest.h>
 
 #ifdef THERMOSED_WITH_GUI  // src/gui is built only with the renderer, GLFW and ImGui
-#include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkPNGReader.h>
-#include <vtkPointData.h>
-#include <vtkUnsignedCharArray.h>
-
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <regex>
 #include <string>
 
-#include "scratch_files.hpp"
+#include "gui_window_run.hpp"
 
 namespace fs = std::filesystem;
 using thermosed::testing_files::readFile;
 using thermosed::testing_files::TempDir;
+using namespace thermosed::testing_gui;
 
 namespace {
-
-constexpr int kWidth = 1000, kHeight = 640, kPanel = 400;  // --size, and the panel's width (gui/panels.cpp)
-const std::string kCases = std::string(THERMOSED_SOURCE_DIR) + "/cases/";
-
-bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
-
-// Runs the window under xvfb-run; returns the exit status (output in `log`).
-int runWindow(const TempDir& dir, const std::string& case_file, const std::string& sets, const std::string& script,
-              std::string& log) {
-  const fs::path s = dir.write("script.txt", script);
-  const std::string cmd = "cd " + dir.path().string() + " && xvfb-run -a -s '-screen 0 1280x800x24' " +
-                          THERMOSED_BINARY + " run " + kCases + case_file + " --gui --script " + s.string() +
-                          " --size " + std::to_string(kWidth) + "x" + std::to_string(kHeight) + " --out " +
-                          (dir.path() / "out").string() + " " + sets + " > log.txt 2>&1";
-  const int raw = std::system(cmd.c_str());
-  log = readFile(dir.path() / "log.txt");
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
-
-// The first number after "key": in `json` from position `from` on.
-double number(const std::string& json, const std::string& key, std::size_t from = 0) {
-  const auto at = json.find("\"" + key + "\"", from);
-  if (at == std::string::npos) return NAN;
-  std::smatch m;
-  const std::string rest = json.substr(at);
-  if (!std::regex_search(rest, m, std::regex(":\\s*\\[?\\s*(-?[0-9.eE+-]+)"))) return NAN;
-  return std::stod(m[1]);
-}
-double inEffect(const std::string& json, const std::string& key) { return number(json, key, json.find("\"in_effect\"")); }
-
-struct Image {
-  int w = 0, h = 0;
-  std::vector<std::array<int, 3>> px;
-  const std::array<int, 3>& at(int x, int y) const { return px[static_cast<std::size_t>(y) * w + x]; }
-};
-
-Image readPng(const fs::path& path) {
-  vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  Image img;
-  const int* d = reader->GetOutput()->GetDimensions();
-  img.w = d[0], img.h = d[1];
-  auto* data = vtkUnsignedCharArray::SafeDownCast(reader->GetOutput()->GetPointData()->GetScalars());
-  if (!data) return img;
-  const int nc = data->GetNumberOfComponents();
-  img.px.resize(static_cast<std::size_t>(img.w) * img.h);
-  for (int y = 0; y < img.h; ++y)  // VTK's rows start at the bottom
-    for (int x = 0; x < img.w; ++x)
-      for (int c = 0; c < 3; ++c)
-        img.px[static_cast<std::size_t>(img.h - 1 - y) * img.w + x][c] =
-            data->GetValue((static_cast<vtkIdType>(y) * img.w + x) * nc + c);
-  return img;
-}
 
 // Natural convection (README, unit systems): tau_f = 3 U_b L sqrt(Pr / Ra) + 1/2 (ZH16 Eq. 3);
 // the cavity case has U_b = 0.05, L = 64, Pr = 0.71.

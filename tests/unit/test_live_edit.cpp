@@ -86,4 +86,16 @@ TEST(LiveEdit, SavedCaseReproducesTheEditedRun) {
   EXPECT_EQ(convertUnits(saved).report(), convertUnits(edited).report());
 }
 
+TEST(LiveEdit, SavedCaseWritesAOneWordListAsAList) {
+  // --set takes a single word for a list of strings; a file must give the list, so the saved
+  // text does (without the schema the word is written as it came and the file is refused).
+  const std::vector<std::string> sets{"render.views=vorticity", "output.fields=temperature"};
+  const CaseSpec edited = loadCase(kCavity, sets, caseSchema());
+  const CaseSpec saved = parseCaseText(caseTextWithSets(kCavity, sets, &caseSchema()), kCavity, {}, caseSchema());
+  EXPECT_EQ(saved.render.views, std::vector<std::string>{"vorticity"});
+  EXPECT_EQ(saved.output.fields, std::vector<std::string>{"temperature"});
+  EXPECT_EQ(caseToJson(saved, caseSchema()).dump(), caseToJson(edited, caseSchema()).dump());
+  EXPECT_THROW(parseCaseText(caseTextWithSets(kCavity, sets), kCavity, {}, caseSchema()), CaseError);
+}
+
 #endif  // THERMOSED_WITH_GUI
