@@ -13,6 +13,7 @@
 #include "gui/panels.hpp"
 #include "gui/script_player.hpp"
 #include "input/case_file.hpp"
+#include "study/study_spec.hpp"
 #include "render/frame_writer.hpp"
 #include "util/atomic_file.hpp"
 
@@ -136,7 +137,18 @@ int runGui(const GuiOptions& given) {
   LatticeSetup setup;
   std::vector<ScriptAction> script;
   try {
-    spec = loadCase(options.case_path, options.sets, caseSchema());
+    // A study case ([study], README "Studies") opens as its first group, as `thermosed study`
+    // builds it: the command line's --set, then the group's keys.
+    const CaseSpec probe = loadCase(options.case_path, options.sets, study::studySchema());
+    if (const auto* st = probe.extensions.find<study::StudySpec>(); st && st->present) {
+      study::checkStudyBase(probe);
+      const study::StudyGroup& group = st->groups.front();
+      for (std::string& s : study::groupSets(probe, group)) options.sets.push_back(std::move(s));
+      options.schema = &study::studySchema();
+      std::fprintf(stderr, "thermosed: %s is a study: the window runs its group \"%s\" (the first of %zu)\n",
+                   options.case_path.c_str(), group.name.c_str(), st->groups.size());
+    }
+    spec = loadCase(options.case_path, options.sets, options.tables());
     setup = convertUnits(spec);
     if (!options.script.empty()) script = loadScript(options.script);
   } catch (const CaseError& e) {

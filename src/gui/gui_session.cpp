@@ -32,6 +32,8 @@ Json vec(const Eigen::Vector2d& v) {
 
 }  // namespace
 
+const CaseSchema& GuiOptions::tables() const { return schema ? *schema : caseSchema(); }
+
 GuiSession::GuiSession(GuiOptions options, CaseSpec spec, LatticeSetup setup)
     : options_(std::move(options)), spec_(std::move(spec)), setup_(std::move(setup)) {
   driver_ = std::make_unique<SimDriver>(spec_, setup_, request());
@@ -59,7 +61,7 @@ bool GuiSession::edit(const std::string& key_value) {
   const std::string key = keyOf(key_value);
   std::vector<std::string> sets = options_.sets;
   sets.insert(sets.end(), edits_.begin(), edits_.end());
-  EditOutcome out = evaluateEdit(options_.case_path, sets, key_value, setup_, &spec_);
+  EditOutcome out = evaluateEdit(options_.case_path, sets, key_value, setup_, &spec_, &options_.tables());
   if (!out.accepted) {
     refused_[key] = out.message;
     say("refused: " + out.message);
@@ -174,7 +176,7 @@ void GuiSession::saveCase(const std::string& path) {
   sets.insert(sets.end(), edits_.begin(), edits_.end());
   try {
     if (auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
-    std::string text = caseTextWithSets(options_.case_path, sets, &caseSchema());
+    std::string text = caseTextWithSets(options_.case_path, sets, &options_.tables());
     std::vector<Eigen::Vector2d> added;
     std::set<int> removed;
     {

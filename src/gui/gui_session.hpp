@@ -15,6 +15,7 @@
 
 #include "gui/field_view.hpp"
 #include "gui/sim_driver.hpp"
+#include "input/case_file.hpp"
 #include "input/case_spec.hpp"
 #include "input/units.hpp"
 
@@ -26,6 +27,10 @@ struct GuiOptions {
   std::string script;             // --script FILE (empty: a person drives the window)
   std::string out_dir;            // where saves go by default
   int width = 1280, height = 800; // window size (--size)
+  // The tables the case is read with: caseSchema(), or for a study case (a [study] table)
+  // the study's, whose first group the window then runs (its keys are in `sets`).
+  const CaseSchema* schema = nullptr;
+  const CaseSchema& tables() const;
 };
 
 enum class ClickTool { Inspect, Add, Remove };

@@ -45,12 +45,12 @@ Run::Change liveChange(const LatticeConfig& next) {
 }
 
 EditOutcome evaluateEdit(const std::string& case_path, const std::vector<std::string>& sets, const std::string& edit,
-                         const LatticeSetup& current_setup, const CaseSpec* current_spec) {
+                         const LatticeSetup& current_setup, const CaseSpec* current_spec, const CaseSchema* schema) {
   EditOutcome out;
   std::vector<std::string> all = sets;
   all.push_back(edit);
   try {
-    out.spec = loadCase(case_path, all, caseSchema());
+    out.spec = loadCase(case_path, all, schema ? *schema : caseSchema());
     out.setup = convertUnits(out.spec);
   } catch (const CaseError& e) {
     out.message = e.what();

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "input/case_file.hpp"
 #include "input/case_spec.hpp"
 #include "input/units.hpp"
 #include "sim/run.hpp"
@@ -26,9 +27,11 @@ struct EditOutcome {
 };
 
 // `sets` are the edits in effect (the command line's --set first); `edit` is "KEY=VALUE".
-// `current_spec`, when given, is the case in effect (for the particle edits' checks).
+// `current_spec`, when given, is the case in effect (for the particle edits' checks);
+// `schema` the tables the case is read with (default caseSchema()).
 EditOutcome evaluateEdit(const std::string& case_path, const std::vector<std::string>& sets, const std::string& edit,
-                         const LatticeSetup& current_setup, const CaseSpec* current_spec = nullptr);
+                         const LatticeSetup& current_setup, const CaseSpec* current_spec = nullptr,
+                         const CaseSchema* schema = nullptr);
 
 // Empty when `next` differs from `now` only in what a running lattice can change; else the
 // first field that needs a rebuild ("domain.nx", "the boundary kinds", ...).
