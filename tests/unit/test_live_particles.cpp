@@ -68,7 +68,7 @@ TEST(LiveParticles, ThermalConditionSwitchesBetweenDirichletAndNeumannMidRun) {
 
   // Neumann, q = -2e-3 per unit surface (heat into the disc): the flux-jump scheme gives the
   // fluid q pi d less 7.9% at d = 10 (test_particle_heat_neumann.cpp, the interior's share);
-  // 15% allowed, since the switch starts from the Dirichlet interior.
+  // 15% allowed, since the switch starts from the Dirichlet interior (measured: -0.0635 against -0.0628).
   const CaseSpec neumann = parseCaseText(text, "box.toml", {"particles.thermal=neumann"}, caseSchema());
   ASSERT_TRUE(isLiveParticleKey("particles.thermal"));
   ASSERT_EQ(particleRebuildReason(dirichlet, neumann), "");
