@@ -12,7 +12,11 @@ std::optional<std::array<double, 4>> shownRegion(const FieldView& view, const Vi
   // the scene draws.
   const Eigen::Vector2d a = viewport.windowToTexture(viewport.origin());
   const Eigen::Vector2d b = viewport.windowToTexture(viewport.origin() + viewport.size());
-  const auto p = view.toLattice(0, a.x(), a.y()), q = view.toLattice(0, b.x(), b.y());
+  // Side by side views show the same domain: the one under the middle of what is shown counts.
+  const Eigen::Vector2d middle = 0.5 * (a + b);
+  const auto under = view.pick(middle.x(), middle.y());
+  const int k = under ? under->view : 0;
+  const auto p = view.toLattice(k, a.x(), a.y()), q = view.toLattice(k, b.x(), b.y());
   const std::array<double, 4> drawn = view.scene().shownExtent();
   std::array<double, 4> r{std::max(std::min(p[0], q[0]), drawn[0]), std::max(std::min(p[1], q[1]), drawn[1]),
                           std::min(std::max(p[0], q[0]), drawn[2]), std::min(std::max(p[1], q[1]), drawn[3])};

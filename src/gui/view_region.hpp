@@ -10,8 +10,8 @@
 
 namespace thermosed {
 
-// The domain part shown in view 0, {x0, y0, x1, y1} in lattice units, or none before the
-// first snapshot.
+// The domain part shown, {x0, y0, x1, y1} in lattice units, in the view under the middle of
+// the image (view 0 when that is none), or none before the first snapshot.
 std::optional<std::array<double, 4>> shownRegion(const FieldView& view, const Viewport& viewport);
 
 // Edits render.region to shownRegion (case length units) and fits the window's view to it.
