@@ -185,6 +185,9 @@ void GuiSession::saveCase(const std::string& path) {
       removed = clicks_->removed;
     }
     if (!added.empty() || !removed.empty()) text = caseTextWithParticles(text, spec_, added, removed);
+    // A study's group: its keys are written in, so without [study] the file is the plain case
+    // `thermosed run` reproduces the group with.
+    if (options_.schema) text = caseTextWithoutTable(text, "study");
     writeFileAtomically(path, "# " + spec_.name + ": " + options_.case_path + " with the window's edits\n" + text);
     say("saved the parameters as " + path + (sets.empty() ? "" : " (" + std::to_string(sets.size()) + " edits)") +
         (added.empty() && removed.empty()

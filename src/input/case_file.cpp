@@ -1162,6 +1162,19 @@ std::string caseTextWithSets(const std::string& path, const std::vector<std::str
   return text_of();
 }
 
+std::string caseTextWithoutTable(const std::string& text, const std::string& name) {
+  toml::table root;
+  try {
+    root = toml::parse(text);
+  } catch (const toml::parse_error& e) {
+    throw CaseError("", static_cast<int>(e.source().begin.line), "", "", "invalid TOML: " + std::string(e.description()));
+  }
+  root.erase(name);
+  std::ostringstream out;
+  out << toml::toml_formatter(root) << "\n";
+  return out.str();
+}
+
 CaseSpec parseCaseText(const std::string& text, const std::string& source_name, const std::vector<std::string>& sets,
                        const CaseSchema& features) {
   toml::table root;

@@ -94,6 +94,10 @@ CaseSpec parseCaseText(const std::string& text, const std::string& source_name,
 std::string caseTextWithSets(const std::string& path, const std::vector<std::string>& sets,
                              const CaseSchema* features = nullptr);
 
+// TOML text without its top-level table `name` (toml++'s formatting). Throws CaseError for
+// text that is not TOML.
+std::string caseTextWithoutTable(const std::string& text, const std::string& name);
+
 // Throws CaseError for `dotted_key` of a parsed case, located through spec.origins
 // (for checks after parsing: unit conversion, a feature's cross-table checks).
 [[noreturn]] void throwCaseError(const CaseSpec& spec, const std::string& dotted_key, const std::string& problem);

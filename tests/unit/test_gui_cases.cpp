@@ -1,6 +1,6 @@
 // Every shipped case (cases/*.toml) opens in the window under Xvfb, runs three steps that
 // reach the simulation and quits with status 0 (issue 14: "a user can open every shipped
-// case in the window"). A study case opens as its first group. About 0.6 s a case here, in one X server.
+// case in the window"), and its "Save case" file reads back. A study case opens as its first group. About 0.6 s a case here, in one X server.
 #include <gtest/gtest.h>
 
 #ifdef THERMOSED_WITH_GUI  // src/gui is built only with the renderer, GLFW and ImGui
@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "coupling/features.hpp"
 #include "gui_window_run.hpp"
+#include "input/case_file.hpp"
 
 using thermosed::testing_files::readFile;
 using thermosed::testing_files::TempDir;
@@ -31,7 +33,7 @@ TEST(ShippedCases, EachOpensInTheWindowStepsAndQuits) {
   if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   // One X server for all of them (starting one costs about a second), one window after another.
   TempDir dir;
-  const auto script = dir.write("script.txt", "step 3\ndump d.json\nquit\n");
+  const auto script = dir.write("script.txt", "step 3\ndump d.json\nsave-case saved.toml\nquit\n");
   const std::vector<std::string> cases = shippedCases();
   ASSERT_GE(cases.size(), 10u);
   std::string loop;
@@ -51,6 +53,8 @@ TEST(ShippedCases, EachOpensInTheWindowStepsAndQuits) {
     const std::string d = readFile(out / "d.json");
     EXPECT_EQ(number(d, "step"), 3.0) << d;
     EXPECT_NE(d.find("\"stopped\": \"\""), std::string::npos) << d;  // not diverged
+    // "Save case" gives a file the plain case reader takes (a study's as its group's run case).
+    EXPECT_NO_THROW(thermosed::loadCase((out / "saved.toml").string(), {}, thermosed::caseSchema()));
   }
 }
 
