@@ -8,7 +8,12 @@ target_link_libraries(thermosed_unit_tests PRIVATE thermosed_core GTest::gtest_m
 set_target_properties(thermosed_unit_tests PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(thermosed_unit_tests PRIVATE THERMOSED_BINARY="$<TARGET_FILE:thermosed>")
 add_dependencies(thermosed_unit_tests thermosed)
-gtest_discover_tests(thermosed_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 600)
+gtest_discover_tests(thermosed_unit_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-ShippedCases.*"
+                     PROPERTIES LABELS unit TIMEOUT 600)
+# Every shipped case in the window (test_gui_cases.cpp): 22 to 68 s on the shared machine, so
+# `ctest -L validation`.
+gtest_discover_tests(thermosed_unit_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "ShippedCases.*"
+                     PROPERTIES LABELS validation TIMEOUT 900)
 
 # Long validation runs: `ctest -L validation` (not part of the default test command). The
 # unconfined cylinder alone runs about an hour on one thread, so each test may take two.
