@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 #include "coupling/features.hpp"
 #include "gui/field_view.hpp"
@@ -12,6 +13,7 @@
 #include "gui/panels.hpp"
 #include "gui/script_player.hpp"
 #include "input/case_file.hpp"
+#include "study/study_spec.hpp"
 #include "render/frame_writer.hpp"
 #include "util/atomic_file.hpp"
 
@@ -69,6 +71,9 @@ class WindowLoop {
     // At most 60 frames a second while the run plays (Xvfb has no vertical sync to pace
     // the swap); an idle window sleeps until an event.
     using Clock = std::chrono::steady_clock;
+    // A scripted key goes down before one frame and up before the next, as a typed one does.
+    if (key_down_) window_.sendKey(std::exchange(key_down_, 0), false);
+    if (const int key = player_.keyDue()) window_.sendKey(key_down_ = key, true);
     const bool busy = scripted_ || session_.driver().status().playing;
     const double left = std::chrono::duration<double>(next_frame_ - Clock::now()).count();
     window_.beginFrame(busy ? std::max(0.0, left) : 0.05);
@@ -119,6 +124,7 @@ class WindowLoop {
   PanelState panels_;
   ScriptPlayer player_;
   bool scripted_;
+  int key_down_ = 0;
   RateMeter frames_, updates_;
   std::chrono::steady_clock::time_point next_frame_ = std::chrono::steady_clock::now();
 };
@@ -131,7 +137,18 @@ int runGui(const GuiOptions& given) {
   LatticeSetup setup;
   std::vector<ScriptAction> script;
   try {
-    spec = loadCase(options.case_path, options.sets, caseSchema());
+    // A study case ([study], README "Studies") opens as its first group, as `thermosed study`
+    // builds it: the command line's --set, then the group's keys.
+    const CaseSpec probe = loadCase(options.case_path, options.sets, study::studySchema());
+    if (const auto* st = probe.extensions.find<study::StudySpec>(); st && st->present) {
+      study::checkStudyBase(probe);
+      const study::StudyGroup& group = st->groups.front();
+      for (std::string& s : study::groupSets(probe, group)) options.sets.push_back(std::move(s));
+      options.schema = &study::studySchema();
+      std::fprintf(stderr, "thermosed: %s is a study: the window runs its group \"%s\" (the first of %zu)\n",
+                   options.case_path.c_str(), group.name.c_str(), st->groups.size());
+    }
+    spec = loadCase(options.case_path, options.sets, options.tables());
     setup = convertUnits(spec);
     if (!options.script.empty()) script = loadScript(options.script);
   } catch (const CaseError& e) {

@@ -7,12 +7,15 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <set>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "gui/field_view.hpp"
 #include "gui/sim_driver.hpp"
+#include "input/case_file.hpp"
 #include "input/case_spec.hpp"
 #include "input/units.hpp"
 
@@ -24,9 +27,23 @@ struct GuiOptions {
   std::string script;             // --script FILE (empty: a person drives the window)
   std::string out_dir;            // where saves go by default
   int width = 1280, height = 800; // window size (--size)
+  // The tables the case is read with: caseSchema(), or for a study case (a [study] table)
+  // the study's, whose first group the window then runs (its keys are in `sets`).
+  const CaseSchema* schema = nullptr;
+  const CaseSchema& tables() const;
 };
 
 enum class ClickTool { Inspect, Add, Remove };
+
+// The particles clicks added (id -> place, lattice units) and the case's bodies they removed
+// since the last reset or rebuild, written by the changes on the simulation thread; "Save
+// case" writes them into the case file.
+struct ClickLedger {
+  std::mutex mutex;
+  long generation = 0;  // a reset or rebuild starts a new one: clicks of an older one are gone
+  std::map<int, Eigen::Vector2d> added;
+  std::set<int> removed;
+};
 
 class GuiSession {
  public:
@@ -36,6 +53,9 @@ class GuiSession {
   const CaseSpec& spec() const { return spec_; }
   const LatticeSetup& setup() const { return setup_; }
   const std::vector<std::string>& edits() const { return edits_; }
+  // The features' lines of the units report (particles: contact time, sub-steps, Grashof ...)
+  // for the parameters in effect, redone after every accepted edit.
+  const std::string& featureLines() const { return feature_lines_; }
   SimDriver& driver() { return *driver_; }
 
   // "KEY=VALUE", checked as --set is; live, or through a rebuild that keeps the other
@@ -79,11 +99,14 @@ class GuiSession {
   CaseSpec spec_;
   LatticeSetup setup_;
   std::vector<std::string> edits_;  // the accepted edits, in order (after options_.sets)
+  std::string feature_lines_;
   std::unique_ptr<SimDriver> driver_;
   FieldView* view_ = nullptr;
   std::string message_;
   std::map<std::string, std::string> refused_;
   std::shared_ptr<SimNotes> notes_ = std::make_shared<SimNotes>();
+  std::shared_ptr<ClickLedger> clicks_ = std::make_shared<ClickLedger>();
+  void forgetClicks();
 };
 
 }  // namespace thermosed
