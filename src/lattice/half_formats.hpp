@@ -14,14 +14,13 @@
 // 0x7FFF and reads back as NaN. A diverging run then trips the non-finite scan instead of
 // continuing on wrapped-around exponents. FP16S overflows to infinity by itself.
 //
-// Both round to nearest, ties to even. The strip converters use F16C (FP16S) and AVX2
-// integer bit manipulation (FP16C) where the build targets them (-march=native on this
-// project's machines) and the scalar code otherwise; both paths give identical bits.
+// Both round to nearest, ties to even. FP16C's per-value converters are branch-free (selects
+// as bit masks) so that loops over them vectorise.
 #include <bit>
 #include <cmath>
 #include <cstdint>
 
-#if defined(__F16C__) || defined(__AVX2__)
+#if defined(__F16C__) || defined(__AVX512F__)
 #include <immintrin.h>
 #endif
 
@@ -54,33 +53,43 @@ inline float fp16sToFloat(std::uint16_t h) {
 inline std::uint16_t fp16cFromFloat(float x) {
   const std::uint32_t b = std::bit_cast<std::uint32_t>(x);
   const std::uint32_t sign = (b >> 16) & 0x8000u, a = b & 0x7FFFFFFFu;
-  std::uint32_t code;
-  if (a < 0x38800000u) {
-    // Below 2^-14: subnormal, code = |x| 2^25 rounded (exact product; the code 2048 this
-    // may round up to is the smallest normal, as it should be).
-    code = static_cast<std::uint32_t>(std::nearbyint(std::bit_cast<float>(a) * 33554432.0f));
-  } else {
-    // Normal: drop 12 mantissa bits rounding to nearest even (the carry may step the
-    // exponent), then rebias the exponent from 127 to 15 (112 << 11).
-    code = ((a + 0x7FFu + ((a >> 12) & 1u)) >> 12) - (112u << 11);
-    if (a > 0x7F800000u || code > 0x7FFEu) code = kFp16cNaN;  // NaN, infinity, >= 1.99951
-  }
-  return static_cast<std::uint16_t>(sign | code);
+  // Below 2^-14: subnormal, code = |x| 2^25 rounded to an integer (exact product; adding 2^23
+  // rounds it, ties to even; the code 2048 this may round up to is the smallest normal).
+  const std::uint32_t sub = std::bit_cast<std::uint32_t>(std::bit_cast<float>(a) * 33554432.0f + 8388608.0f) - 0x4B000000u;
+  // Normal: drop 12 mantissa bits rounding to nearest even (the carry may step the
+  // exponent), then rebias the exponent from 127 to 15 (112 << 11).
+  std::uint32_t normal = ((a + 0x7FFu + ((a >> 12) & 1u)) >> 12) - (112u << 11);
+  const bool out_of_range = (a > 0x7F800000u) | (normal > 0x7FFEu);  // NaN, infinity, >= 1.99951 (| keeps it branch-free)
+  normal = out_of_range ? std::uint32_t{kFp16cNaN} : normal;
+  return static_cast<std::uint16_t>(sign | (a < 0x38800000u ? sub : normal));
 }
 
 inline float fp16cToFloat(std::uint16_t h) {
   const std::uint32_t sign = static_cast<std::uint32_t>(h & 0x8000u) << 16, c = h & 0x7FFFu;
-  std::uint32_t bits;
-  if (c == kFp16cNaN) bits = 0x7FC00000u;
-  else if (c >= 0x0800u) bits = (c << 12) + (112u << 23);
-  else bits = std::bit_cast<std::uint32_t>(static_cast<float>(c) * 2.98023223876953125e-8f);  // c 2^-25, exact
+  const std::uint32_t normal = (c << 12) + (112u << 23);
+  const std::uint32_t sub = std::bit_cast<std::uint32_t>(static_cast<float>(static_cast<int>(c)) * 2.98023223876953125e-8f);  // c 2^-25, exact
+  // Selects as bit masks: written as ?: GCC 12 keeps a branch here and the loop stays scalar.
+  const std::uint32_t is_normal = 0u - static_cast<std::uint32_t>(c >= 0x0800u);
+  const std::uint32_t is_nan = 0u - static_cast<std::uint32_t>(c == kFp16cNaN);
+  const std::uint32_t bits = (((normal & is_normal) | (sub & ~is_normal)) & ~is_nan) | (0x7FC00000u & is_nan);
   return std::bit_cast<float>(sign | bits);
 }
 
 // ---- strips of n values ---------------------------------------------------------------
+// The lattice kernel decodes strips of 128 nodes into float, collides there and encodes back,
+// so these run on every population of every step: 16 lanes with AVX-512 (the width the kernel
+// itself runs at), 8 with F16C / AVX2 only, scalar otherwise; all give the scalar bits.
 
 inline void fp16sDecode(const std::uint16_t* in, float* out, int n) {
   int k = 0;
+#ifdef __AVX512F__
+  // The maskz forms: the plain ones pass an undefined source that GCC 12 warns about.
+  const __m512 s16 = _mm512_set1_ps(kFp16sInverseScale);
+  for (; k + 16 <= n; k += 16) {
+    const __m256i h = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in + k));
+    _mm512_storeu_ps(out + k, _mm512_mul_ps(_mm512_maskz_cvtph_ps(0xFFFF, h), s16));
+  }
+#endif
 #ifdef __F16C__
   const __m256 s = _mm256_set1_ps(kFp16sInverseScale);
   for (; k + 8 <= n; k += 8) {
@@ -93,6 +102,14 @@ inline void fp16sDecode(const std::uint16_t* in, float* out, int n) {
 
 inline void fp16sEncode(const float* in, std::uint16_t* out, int n) {
   int k = 0;
+#ifdef __AVX512F__
+  const __m512 s16 = _mm512_set1_ps(kFp16sScale);
+  for (; k + 16 <= n; k += 16) {
+    const __m256i h = _mm512_maskz_cvtps_ph(0xFFFF, _mm512_mul_ps(_mm512_loadu_ps(in + k), s16),
+                                            _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + k), h);
+  }
+#endif
 #ifdef __F16C__
   const __m256 s = _mm256_set1_ps(kFp16sScale);
   for (; k + 8 <= n; k += 8) {
@@ -103,52 +120,16 @@ inline void fp16sEncode(const float* in, std::uint16_t* out, int n) {
   for (; k < n; ++k) out[k] = fp16sFromFloat(in[k]);
 }
 
-inline void fp16cDecode(const std::uint16_t* in, float* out, int n) {
-  int k = 0;
-#ifdef __AVX2__
-  const __m256i mag_mask = _mm256_set1_epi32(0x7FFF), nan_code = _mm256_set1_epi32(kFp16cNaN);
-  const __m256i min_normal = _mm256_set1_epi32(0x07FF), rebias = _mm256_set1_epi32(112 << 23);
-  const __m256 sub_scale = _mm256_set1_ps(2.98023223876953125e-8f);
-  const __m256 nan = _mm256_castsi256_ps(_mm256_set1_epi32(0x7FC00000));
-  for (; k + 8 <= n; k += 8) {
-    const __m256i h = _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in + k)));
-    const __m256i c = _mm256_and_si256(h, mag_mask);
-    const __m256i sign = _mm256_slli_epi32(_mm256_andnot_si256(mag_mask, h), 16);
-    const __m256 normal = _mm256_castsi256_ps(_mm256_add_epi32(_mm256_slli_epi32(c, 12), rebias));
-    const __m256 sub = _mm256_mul_ps(_mm256_cvtepi32_ps(c), sub_scale);
-    __m256 v = _mm256_blendv_ps(sub, normal, _mm256_castsi256_ps(_mm256_cmpgt_epi32(c, min_normal)));
-    v = _mm256_blendv_ps(v, nan, _mm256_castsi256_ps(_mm256_cmpeq_epi32(c, nan_code)));
-    _mm256_storeu_ps(out + k, _mm256_or_ps(v, _mm256_castsi256_ps(sign)));
-  }
-#endif
-  for (; k < n; ++k) out[k] = fp16cToFloat(in[k]);
+// FP16C has no instruction: the branch-free scalar converters above vectorise as they are
+// (the compiler's vector integer shifts and masks, 16 lanes with AVX-512).
+inline void fp16cDecode(const std::uint16_t* __restrict in, float* __restrict out, int n) {
+#pragma omp simd
+  for (int k = 0; k < n; ++k) out[k] = fp16cToFloat(in[k]);
 }
 
-inline void fp16cEncode(const float* in, std::uint16_t* out, int n) {
-  int k = 0;
-#ifdef __AVX2__
-  const __m256i abs_mask = _mm256_set1_epi32(0x7FFFFFFF), one = _mm256_set1_epi32(1);
-  const __m256i round = _mm256_set1_epi32(0x7FF), rebias = _mm256_set1_epi32(112 << 11);
-  const __m256i min_normal = _mm256_set1_epi32(0x38800000 - 1), inf = _mm256_set1_epi32(0x7F800000);
-  const __m256i max_code = _mm256_set1_epi32(0x7FFE), nan_code = _mm256_set1_epi32(kFp16cNaN);
-  const __m256 sub_scale = _mm256_set1_ps(33554432.0f);
-  for (; k + 8 <= n; k += 8) {
-    const __m256i b = _mm256_castps_si256(_mm256_loadu_ps(in + k));
-    const __m256i a = _mm256_and_si256(b, abs_mask);
-    const __m256i sign = _mm256_srli_epi32(_mm256_andnot_si256(abs_mask, b), 16);
-    const __m256i odd = _mm256_and_si256(_mm256_srli_epi32(a, 12), one);
-    __m256i normal = _mm256_sub_epi32(_mm256_srli_epi32(_mm256_add_epi32(_mm256_add_epi32(a, round), odd), 12), rebias);
-    const __m256i bad = _mm256_or_si256(_mm256_cmpgt_epi32(a, inf), _mm256_cmpgt_epi32(normal, max_code));
-    normal = _mm256_blendv_epi8(normal, nan_code, bad);
-    // cvtps_epi32 rounds to nearest even under the default MXCSR mode, like nearbyint.
-    const __m256i sub = _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_castsi256_ps(a), sub_scale));
-    const __m256i code = _mm256_or_si256(_mm256_blendv_epi8(sub, normal, _mm256_cmpgt_epi32(a, min_normal)), sign);
-    // Pack 8 x int32 (all in 0 ... 0xFFFF) to uint16: packus works per 128-bit lane.
-    const __m256i packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(code, code), 0x08);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + k), _mm256_castsi256_si128(packed));
-  }
-#endif
-  for (; k < n; ++k) out[k] = fp16cFromFloat(in[k]);
+inline void fp16cEncode(const float* __restrict in, std::uint16_t* __restrict out, int n) {
+#pragma omp simd
+  for (int k = 0; k < n; ++k) out[k] = fp16cFromFloat(in[k]);
 }
 
 }  // namespace thermosed::half
