@@ -95,10 +95,11 @@ TEST(StudyTable, GroupsGetTheMatchedConditionsAndTheirOwnKeys) {
 TEST(StudyTable, ShippedStudiesLoad) {
   // Every cases/study-*.toml reads, with every group, as `thermosed study` would, at Gr = 0 and
   // at the largest Gr the README runs it with (the Mach and stability checks of each group pass;
-  // the cavity's tau_f = 0.8 puts U_b = nu sqrt(Gr)/d above Mach 0.3 from Gr ~ 400).
+  // they see only the disc-scale U_b = nu sqrt(Gr)/d, not the cavity's own convection, which is
+  // why the cavity ships at Gr = 10: README "Study 3").
   const std::map<std::string, std::string> largest{{"study-single-particle.toml", "study.grashof=1000"},
                                                    {"study-dkt.toml", "study.grashof=500"},
-                                                   {"study-cavity-504.toml", "study.grashof=100"}};
+                                                   {"study-cavity-504.toml", "study.grashof=10"}};
   int studies = 0;
   for (const auto& entry : std::filesystem::directory_iterator(THERMOSED_SOURCE_DIR "/cases")) {
     if (entry.path().filename().string().rfind("study-", 0) != 0) continue;
