@@ -1,5 +1,6 @@
 #include "bench/gui_bench.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -71,6 +72,7 @@ int benchGui(const GuiBenchOptions& o) {
     j["view_updates_per_s"] = views;
     j["window_frames_per_s"] = 0.5 * (window[0].frames_per_s + window[1].frames_per_s);
     j["draw_ms"] = window[1].draw_ms;
+    j["longest_frame_ms"] = std::max(window[0].longest_frame_ms, window[1].longest_frame_ms);
     std::printf("%s\n", j.dump().c_str());
   } else {
     std::printf("bench gui: %s at %dx%d, %.1f s per block (headless, window, window, headless)\n",
@@ -81,6 +83,8 @@ int benchGui(const GuiBenchOptions& o) {
                 window[0].frames_per_s, window[1].frames_per_s, window[1].draw_ms);
     std::printf("  ratio window/headless %.3f (target >= 0.75), view updated %.1f times a second (>= 10)\n", ratio,
                 views);
+    std::printf("  longest window frame %.1f ms (target <= 50 ms; its pacing wait of at most 16.7 ms included)\n",
+                std::max(window[0].longest_frame_ms, window[1].longest_frame_ms));
   }
   return 0;
 }

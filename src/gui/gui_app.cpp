@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -188,7 +189,13 @@ WindowRunFigures measureWindowRun(const CaseSpec& spec, const LatticeSetup& setu
   const long s0 = driver.status().steps, p0 = driver.status().published;
   const auto t0 = Clock::now();
   long frames = 0;
-  while (std::chrono::duration<double>(Clock::now() - t0).count() < seconds && loop.frame()) ++frames;
+  double longest = 0.0;  // issue 14: no interface frame may wait on the simulation for more than 50 ms
+  for (auto a = Clock::now(); std::chrono::duration<double>(a - t0).count() < seconds; ++frames) {
+    if (!loop.frame()) break;
+    const auto b = Clock::now();
+    longest = std::max(longest, std::chrono::duration<double, std::milli>(b - a).count());
+    a = b;
+  }
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   const DriverStatus st = driver.status();
   driver.pause();
@@ -200,6 +207,7 @@ WindowRunFigures measureWindowRun(const CaseSpec& spec, const LatticeSetup& setu
   f.frames_per_s = frames / wall;
   f.view_rate = loop.figures().view_rate;
   f.draw_ms = loop.figures().draw_ms;
+  f.longest_frame_ms = longest;
   return f;
 }
 

@@ -17,6 +17,7 @@ struct WindowRunFigures {
   double view_rate = 0;        // drawn by the window (last half second)
   double frames_per_s = 0;     // window frames
   double draw_ms = 0;          // last VTK draw of the field
+  double longest_frame_ms = 0; // the longest window frame, its pacing wait (at most 16.7 ms) included
 };
 WindowRunFigures measureWindowRun(const CaseSpec& spec, const LatticeSetup& setup, double seconds, double redraw_hz);
 
