@@ -15,7 +15,7 @@
 #include "bench/pareto.hpp"
 #include "coupling/features.hpp"
 #include "coupling/simulation_from_case.hpp"
-#include "coupling/temperature_range.hpp"
+#include "coupling/health_limits.hpp"
 #include "input/case_file.hpp"
 #include "input/run_start_spec.hpp"
 #include "runner/steady_state.hpp"
@@ -49,8 +49,7 @@ struct Row {
 // diverged run is recorded, not measured.
 void addGuardAndRamp(Run& run, const CaseSpec& spec, const LatticeSetup& setup) {
   const RunStartSpec start = runStart(spec);
-  auto guard = std::make_shared<HealthGuard>(
-      HealthLimits{spec.run.max_mach, start.mach_grace_steps, possibleTemperatureRange(spec), setup.lattice.tau_g});
+  auto guard = std::make_shared<HealthGuard>(healthLimitsOf(spec, setup));
   const long check_every = std::max(1, spec.run.check_every);
   run.addStep("health", 1, [guard, check_every](Run& r) {
     const Simulation& sim = r.simulation();

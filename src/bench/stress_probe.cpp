@@ -14,7 +14,7 @@
 
 #include "coupling/features.hpp"
 #include "coupling/simulation_from_case.hpp"
-#include "coupling/temperature_range.hpp"
+#include "coupling/health_limits.hpp"
 #include "input/case_file.hpp"
 #include "input/run_start_spec.hpp"
 #include "input/units.hpp"
@@ -90,7 +90,7 @@ StressOutcome runHere(const StressPoint& point) {
   }
   std::unique_ptr<Simulation> sim = buildSimulation(spec, setup);
   const RunStartSpec start = runStart(spec);
-  HealthGuard guard({spec.run.max_mach, start.mach_grace_steps, possibleTemperatureRange(spec), setup.lattice.tau_g});
+  HealthGuard guard(healthLimitsOf(spec, setup));
   const BoundaryRamp ramp(*sim, start.ramp_steps);
   const long check_every = std::max(1, spec.run.check_every);
   auto stopped = [&](const std::string& message, double mach) {

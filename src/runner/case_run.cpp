@@ -9,7 +9,7 @@
 
 #include "coupling/features.hpp"
 #include "coupling/simulation_from_case.hpp"
-#include "coupling/temperature_range.hpp"
+#include "coupling/health_limits.hpp"
 #include "input/case_file.hpp"
 #include "input/run_start_spec.hpp"
 #include "output/body_log.hpp"
@@ -83,8 +83,7 @@ struct CaseRun::Impl {
 #endif
     sim = buildSimulation(spec, setup);
     const RunStartSpec start = runStart(spec);
-    guard = std::make_unique<HealthGuard>(
-        HealthLimits{spec.run.max_mach, start.mach_grace_steps, possibleTemperatureRange(spec), setup.lattice.tau_g});
+    guard = std::make_unique<HealthGuard>(healthLimitsOf(spec, setup));
     ramp = std::make_unique<BoundaryRamp>(*sim, start.ramp_steps);
     fs::create_directories(out_dir);
     fields = std::make_unique<VtkSeriesWriter>(out_dir, VtkExportOptions::fromOutputSpec(spec.output, spec.name));
