@@ -99,6 +99,15 @@ int runCli(int argc, char** argv) {
                    "slowdown: no frames; run N of every --every steps on one thread fewer (the cost of the team change)")
       ->check(CLI::NonNegativeNumber);
 
+  bench_cmd->add_option("--window-threads", bench.window_threads,
+                        "gui: the simulation's threads while the window is open (default: all)")
+      ->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--max-fps", bench.max_fps, "gui: window frames per second at most")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  bench_cmd->add_option("--view-rate", bench.redraw_hz, "gui: view updates per second at most (the issue asks >= 10)")
+      ->check(CLI::Range(1.0, 120.0))
+      ->capture_default_str();
   bench_cmd->add_flag("--quick", bench.quick, "accuracy: the quick sweep (a few minutes)");
   bench_cmd->add_option("--out", bench.out_dir, "accuracy: folder for the CSV and the plots")->capture_default_str();
   bench_cmd->add_option("--sweep", bench.sweep_path, "accuracy: the sweep file")

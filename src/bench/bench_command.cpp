@@ -42,6 +42,9 @@ int benchCommand(const BenchOptions& options) {
     if (options.nx > 0) g.nx = options.nx, g.ny = options.ny;
     g.seconds = options.seconds > 1.0 ? options.seconds : g.seconds;
     g.json = options.json;
+    g.window_sim_threads = options.window_threads;
+    g.max_fps = options.max_fps;
+    g.redraw_hz = options.redraw_hz;
     return benchGui(g);
   }
 #endif

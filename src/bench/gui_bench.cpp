@@ -9,6 +9,7 @@
 #include "gui/gui_app.hpp"
 #include "input/case_file.hpp"
 #include "sim/run.hpp"
+#include "util/cpu_usage.hpp"
 #include "util/json.hpp"
 
 namespace thermosed {
@@ -16,10 +17,11 @@ namespace thermosed {
 namespace {
 
 // Steps per second of the bare run: no snapshots, no window, every thread stepping.
-double headlessStepsPerSecond(const CaseSpec& spec, const LatticeSetup& setup, double seconds) {
+double headlessStepsPerSecond(const CaseSpec& spec, const LatticeSetup& setup, double seconds, CpuUsage* cpu) {
   auto sim = buildSimulation(spec, setup);
   Run run(*sim);
   run.advanceTo(20);  // first touch of the arrays
+  const CpuUsage cpu0 = CpuUsage::sample();
   const auto t0 = std::chrono::steady_clock::now();
   long steps = 0;
   double wall = 0;
@@ -28,7 +30,33 @@ double headlessStepsPerSecond(const CaseSpec& spec, const LatticeSetup& setup, d
     steps += 10;
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
+  *cpu = CpuUsage::sample().since(cpu0);
   return steps / wall;
+}
+
+// Where the cores went during one block, in cores (CPU seconds per wall second): this
+// process's threads by name, the X server, and the machine as a whole.
+std::string coresLine(const CpuUsage& u, double wall) {
+  std::string s;
+  char buf[96];
+  for (const auto& [name, sec] : u.threads)
+    if (sec / wall >= 0.005) std::snprintf(buf, sizeof buf, "%s %.2f, ", name.c_str(), sec / wall), s += buf;
+  for (const auto& [name, sec] : u.processes)
+    std::snprintf(buf, sizeof buf, "%s (X server) %.2f, ", name.c_str(), sec / wall), s += buf;
+  const double total = u.machine_busy + u.machine_idle + u.machine_steal;
+  std::snprintf(buf, sizeof buf, "machine %.2f busy + %.2f stolen of %.2f", u.machine_busy / wall,
+                u.machine_steal / wall, total / wall);
+  return s + buf;
+}
+
+Json coresJson(const CpuUsage& u, double wall) {
+  Json j = Json::object();
+  for (const auto& [name, sec] : u.threads) j[name] = sec / wall;
+  for (const auto& [name, sec] : u.processes) j[name + " (process)"] = sec / wall;
+  j["machine_busy"] = u.machine_busy / wall;
+  j["machine_steal"] = u.machine_steal / wall;
+  j["machine_total"] = (u.machine_busy + u.machine_idle + u.machine_steal) / wall;
+  return j;
 }
 
 }  // namespace
@@ -47,12 +75,18 @@ int benchGui(const GuiBenchOptions& o) {
   }
   // ABBA: the machine's drifting speed cancels from the ratio.
   double headless[2] = {0, 0};
+  CpuUsage headless_cpu[2];
   WindowRunFigures window[2];
+  WindowRunOptions wo;
+  wo.seconds = o.seconds;
+  wo.redraw_hz = o.redraw_hz;
+  wo.sim_threads = o.window_sim_threads;
+  wo.max_fps = o.max_fps;
   try {
-    headless[0] = headlessStepsPerSecond(spec, setup, o.seconds);
-    window[0] = measureWindowRun(spec, setup, o.seconds, o.redraw_hz);
-    window[1] = measureWindowRun(spec, setup, o.seconds, o.redraw_hz);
-    headless[1] = headlessStepsPerSecond(spec, setup, o.seconds);
+    headless[0] = headlessStepsPerSecond(spec, setup, o.seconds, &headless_cpu[0]);
+    window[0] = measureWindowRun(spec, setup, wo);
+    window[1] = measureWindowRun(spec, setup, wo);
+    headless[1] = headlessStepsPerSecond(spec, setup, o.seconds, &headless_cpu[1]);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "thermosed: bench gui: %s\n", e.what());
     return 1;
@@ -73,6 +107,14 @@ int benchGui(const GuiBenchOptions& o) {
     j["window_frames_per_s"] = 0.5 * (window[0].frames_per_s + window[1].frames_per_s);
     j["draw_ms"] = window[1].draw_ms;
     j["longest_frame_ms"] = std::max(window[0].longest_frame_ms, window[1].longest_frame_ms);
+    j["window_sim_threads"] = o.window_sim_threads;
+    j["max_fps"] = o.max_fps;
+    Json cores = Json::array();
+    cores.push_back(coresJson(headless_cpu[0], o.seconds));
+    cores.push_back(coresJson(window[0].cpu, window[0].wall_s));
+    cores.push_back(coresJson(window[1].cpu, window[1].wall_s));
+    cores.push_back(coresJson(headless_cpu[1], o.seconds));
+    j["cores_per_block"] = cores;
     std::printf("%s\n", j.dump().c_str());
   } else {
     std::printf("bench gui: %s at %dx%d, %.1f s per block (headless, window, window, headless)\n",
@@ -83,8 +125,13 @@ int benchGui(const GuiBenchOptions& o) {
                 window[0].frames_per_s, window[1].frames_per_s, window[1].draw_ms);
     std::printf("  ratio window/headless %.3f (target >= 0.75), view updated %.1f times a second (>= 10)\n", ratio,
                 views);
-    std::printf("  longest window frame %.1f ms (target <= 50 ms; its pacing wait of at most 16.7 ms included)\n",
+    std::printf("  longest window frame %.1f ms of work (target <= 50 ms; its wait for events and snapshots left out)\n",
                 std::max(window[0].longest_frame_ms, window[1].longest_frame_ms));
+    std::printf("  cores used, per block (CPU seconds per second; \"simulation\" is the window's simulation thread and its OpenMP team):\n");
+    std::printf("    headless  %s\n", coresLine(headless_cpu[0], o.seconds).c_str());
+    std::printf("    window    %s\n", coresLine(window[0].cpu, window[0].wall_s).c_str());
+    std::printf("    window    %s\n", coresLine(window[1].cpu, window[1].wall_s).c_str());
+    std::printf("    headless  %s\n", coresLine(headless_cpu[1], o.seconds).c_str());
   }
   return 0;
 }

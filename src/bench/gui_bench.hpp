@@ -10,7 +10,9 @@ struct GuiBenchOptions {
   std::string case_path = "cases/natural-convection-cavity.toml";
   int nx = 512, ny = 512;
   double seconds = 4.0;    // per measurement; four of them, headless-window-window-headless
-  double redraw_hz = 15.0; // snapshots the window gets per second at most
+  double redraw_hz = 10.0; // snapshots the window gets per second at most (issue 14: at least 10)
+  int window_sim_threads = 0; // the simulation's threads while the window is open; 0: all
+  double max_fps = 60.0;      // window frames per second at most
   bool json = false;
 };
 

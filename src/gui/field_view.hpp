@@ -39,6 +39,7 @@ class FieldView {
   void redraw();
 
   unsigned texture() const { return color_; }
+  unsigned framebuffer() const { return fbo_; }  // the texture as a framebuffer, for a blit
   int width() const { return width_; }
   int height() const { return height_; }
   double lastDrawMs() const { return last_ms_; }

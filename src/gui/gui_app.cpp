@@ -56,9 +56,11 @@ class WindowLoop {
         session_(options, spec, setup),
         view_(initialWidth(), initialHeight(), SceneOptions::fromRenderSpec(spec.render)),
         player_(std::move(script)),
-        scripted_(!options.script.empty()) {
+        scripted_(!options.script.empty()),
+        frame_interval_(std::chrono::microseconds(static_cast<long>(1e6 / std::max(1.0, options.max_fps)))) {
     session_.attachView(&view_);
     session_.driver().setRequest(session_.request());
+    session_.driver().setOnPublish(&GuiWindow::wake);
     session_.latticeToWindow = [this](int k, double x, double y) -> std::optional<Eigen::Vector2d> {
       const auto t = view_.toPixel(k, x, y);
       const Eigen::Vector2d w = viewport_.textureToWindow({t[0], t[1]});
@@ -69,19 +71,28 @@ class WindowLoop {
   // One window frame; false once the window is closed or the script quit.
   bool frame() {
     if (window_.closeRequested() || player_.quitRequested()) return false;
-    // At most 60 frames a second while the run plays (Xvfb has no vertical sync to pace
-    // the swap); an idle window sleeps until an event.
     using Clock = std::chrono::steady_clock;
     // A scripted key goes down before one frame and up before the next, as a typed one does.
     if (key_down_) window_.sendKey(std::exchange(key_down_, 0), false);
     if (const int key = player_.keyDue()) window_.sendKey(key_down_ = key, true);
-    const bool busy = scripted_ || session_.driver().status().playing;
-    const double left = std::chrono::duration<double>(next_frame_ - Clock::now()).count();
-    window_.beginFrame(busy ? std::max(0.0, left) : 0.05);
-    next_frame_ = Clock::now() + std::chrono::microseconds(16667);
+    // Frames on demand. Every frame is rasterised in software under Xvfb (llvmpipe), and
+    // at 45 frames a second that took 0.8 of this machine's two cores from the simulation
+    // (bench gui's per-thread CPU, README "The window"). So: max_fps frames a second while
+    // a script runs or the user acts (and half a second after, for ImGui to settle); while
+    // the run plays untouched, one frame per new snapshot (the simulation wakes the window)
+    // and four a second for the readouts; an idle window sleeps until an event.
+    const auto now = Clock::now();
+    if (const long n = window_.inputEvents(); n != inputs_seen_) inputs_seen_ = n, last_input_ = now;
+    const bool interacting = scripted_ || std::chrono::duration<double>(now - last_input_).count() < 0.5;
+    const double left = std::chrono::duration<double>(next_frame_ - now).count();
+    const bool playing = session_.driver().status().playing;
+    window_.beginFrame(interacting ? std::max(0.0, left) : playing ? std::max(left, 0.25) : 0.25);
+    next_frame_ = Clock::now() + frame_interval_;
     session_.pollNotes();
+    bool drew_snapshot = false;
     if (auto snap = session_.driver().takeSnapshot()) {
       view_.draw(std::move(snap));
+      drew_snapshot = true;
       updates_.tick();
     } else {
       updates_.tick(0);
@@ -99,10 +110,12 @@ class WindowLoop {
                      session_);
     }
     window_.present();
+    if (drew_snapshot) session_.driver().frameShown();
     return true;
   }
 
   FrameFigures figures() const { return {frames_.rate, updates_.rate, view_.lastDrawMs()}; }
+  double lastWaitMs() const { return window_.lastWaitMs(); }
   GuiSession& session() { return session_; }
   bool scriptOk() const { return player_.ok(); }
 
@@ -125,6 +138,9 @@ class WindowLoop {
   PanelState panels_;
   ScriptPlayer player_;
   bool scripted_;
+  std::chrono::microseconds frame_interval_;
+  long inputs_seen_ = 0;
+  std::chrono::steady_clock::time_point last_input_ = std::chrono::steady_clock::now();
   int key_down_ = 0;
   RateMeter frames_, updates_;
   std::chrono::steady_clock::time_point next_frame_ = std::chrono::steady_clock::now();
@@ -175,28 +191,36 @@ int runGui(const GuiOptions& given) {
   }
 }
 
-WindowRunFigures measureWindowRun(const CaseSpec& spec, const LatticeSetup& setup, double seconds, double redraw_hz) {
+WindowRunFigures measureWindowRun(const CaseSpec& spec, const LatticeSetup& setup, const WindowRunOptions& o) {
   GuiOptions options;
   options.case_path = spec.source_path;
+  options.max_fps = o.max_fps;
   WindowLoop loop(options, spec, setup, {});
   SimDriver& driver = loop.session().driver();
-  driver.setMaxRedrawRate(redraw_hz);
+  driver.setMaxRedrawRate(o.redraw_hz);
+  driver.setThreads(o.sim_threads);
+  const double seconds = o.seconds;
   driver.setStepsPerRedraw(1);  // the redraw rate, not a step count, paces the view
   driver.play();
   using Clock = std::chrono::steady_clock;
   const auto warm = Clock::now() + std::chrono::milliseconds(500);  // the first frames build the scene
   while (Clock::now() < warm) loop.frame();
   const long s0 = driver.status().steps, p0 = driver.status().published;
+  const CpuUsage cpu0 = CpuUsage::sample({"Xvfb", "Xorg"});
   const auto t0 = Clock::now();
   long frames = 0;
-  double longest = 0.0;  // issue 14: no interface frame may wait on the simulation for more than 50 ms
+  // Issue 14: no interface frame may wait on the simulation for more than 50 ms. A frame's
+  // time here is its work, without its wait for an event or a snapshot (the window sleeps
+  // there, by design, up to 0.25 s).
+  double longest = 0.0;
   for (auto a = Clock::now(); std::chrono::duration<double>(a - t0).count() < seconds; ++frames) {
     if (!loop.frame()) break;
     const auto b = Clock::now();
-    longest = std::max(longest, std::chrono::duration<double, std::milli>(b - a).count());
+    longest = std::max(longest, std::chrono::duration<double, std::milli>(b - a).count() - loop.lastWaitMs());
     a = b;
   }
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const CpuUsage cpu = CpuUsage::sample({"Xvfb", "Xorg"}).since(cpu0);
   const DriverStatus st = driver.status();
   driver.pause();
   WindowRunFigures f;
@@ -208,6 +232,7 @@ WindowRunFigures measureWindowRun(const CaseSpec& spec, const LatticeSetup& setu
   f.view_rate = loop.figures().view_rate;
   f.draw_ms = loop.figures().draw_ms;
   f.longest_frame_ms = longest;
+  f.cpu = cpu;
   return f;
 }
 

@@ -27,6 +27,7 @@ struct GuiOptions {
   std::string script;             // --script FILE (empty: a person drives the window)
   std::string out_dir;            // where saves go by default
   int width = 1280, height = 800; // window size (--size)
+  double max_fps = 60.0;          // window frames per second at most while the run plays
   // The tables the case is read with: caseSchema(), or for a study case (a [study] table)
   // the study's, whose first group the window then runs (its keys are in `sets`).
   const CaseSchema* schema = nullptr;

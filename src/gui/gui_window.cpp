@@ -7,6 +7,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 
 namespace thermosed {
@@ -43,6 +44,18 @@ GuiWindow::GuiWindow(int width, int height, const std::string& title) {
   }
   while (glGetError() != GL_NO_ERROR) {
   }  // glewInit's GL_EXTENSIONS query is an error in a core profile; harmless
+  // Counted before ImGui's backend installs its callbacks: it chains to these (1.86 polls
+  // the cursor position itself, so the cursor callback stays ours alone).
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { countInput(w); });
+  glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { countInput(w); });
+  glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double) { countInput(w); });
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int, int, int, int) { countInput(w); });
+  glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned int) { countInput(w); });
+  glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { countInput(w); });
+  glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { countInput(w); });
+  glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { countInput(w); });
+  glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { countInput(w); });
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the user's folder: the layout is ours
@@ -59,14 +72,22 @@ GuiWindow::~GuiWindow() {
   glfwTerminate();
 }
 
+void GuiWindow::countInput(GLFWwindow* window) {
+  if (auto* self = static_cast<GuiWindow*>(glfwGetWindowUserPointer(window))) ++self->input_events_;
+}
+
+void GuiWindow::wake() { glfwPostEmptyEvent(); }
+
 bool GuiWindow::closeRequested() const { return glfwWindowShouldClose(window_); }
 void GuiWindow::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 
 void GuiWindow::beginFrame(double wait_s) {
+  const auto t0 = std::chrono::steady_clock::now();
   if (wait_s > 0)
     glfwWaitEventsTimeout(wait_s);
   else
     glfwPollEvents();
+  last_wait_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
@@ -86,6 +107,7 @@ void GuiWindow::renderImGui() {
 void GuiWindow::present() { glfwSwapBuffers(window_); }
 
 void GuiWindow::sendKey(int glfw_key, bool press) {
+  ++input_events_;
   ImGui_ImplGlfw_KeyCallback(window_, glfw_key, glfwGetKeyScancode(glfw_key), press ? GLFW_PRESS : GLFW_RELEASE, 0);
 }
 

@@ -23,6 +23,8 @@ class GuiWindow {
   // Polls events (waiting at most `wait_s` for one, so an idle window costs nothing) and
   // starts an ImGui frame.
   void beginFrame(double wait_s);
+  // How long the last beginFrame waited for an event, in ms (not the frame's own work).
+  double lastWaitMs() const { return last_wait_ms_; }
   // Draws ImGui's lists into the back buffer; present() swaps.
   void renderImGui();
   void present();
@@ -33,9 +35,17 @@ class GuiWindow {
   // reaches (ImGui's backend), so the next frame sees it as typed: how --script presses keys.
   void sendKey(int glfw_key, bool press);
   GLFWwindow* handle() const { return window_; }
+  // Input events so far (keys, mouse moves and clicks, scroll, resize, expose): the frame
+  // loop draws at its full rate only while these keep coming.
+  long inputEvents() const { return input_events_; }
+  // Ends a beginFrame wait from any thread (a new snapshot is there to draw).
+  static void wake();
 
  private:
+  static void countInput(GLFWwindow* window);
   GLFWwindow* window_ = nullptr;
+  long input_events_ = 0;
+  double last_wait_ms_ = 0;
 };
 
 }  // namespace thermosed

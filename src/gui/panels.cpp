@@ -97,6 +97,11 @@ void runControls(GuiSession& session, PanelState& state, Viewport& viewport, con
   int spr = d.stepsPerRedraw();
   ImGui::SetNextItemWidth(120);
   if (ImGui::InputInt("steps per redraw", &spr, 1, 10)) d.setStepsPerRedraw(spr);
+  // Each view update is a frame the window rasterises (in software under Xvfb) on the
+  // simulation's cores: fewer updates, a faster run.
+  float hz = static_cast<float>(d.maxRedrawRate());
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::SliderFloat("view updates/s at most", &hz, 1.0f, 60.0f, "%.0f")) d.setMaxRedrawRate(hz);
   ImGui::Text("step %ld   t = %.5g s", st.steps, st.time);
   ImGui::Text("%.0f steps/s   %.1f MLUPS", st.steps_per_s, st.mlups);
   ImGui::Text("window %.0f fps   view %.1f /s (%.1f ms)   dropped %ld", f.frame_rate, f.view_rate, f.draw_ms,
@@ -336,9 +341,12 @@ void drawPanels(GuiSession& session, PanelState& state, Viewport& viewport, cons
   ImGui::SetNextWindowPos(ImVec2(kPanelWidth, 0));
   ImGui::SetNextWindowSize(ImVec2(screen.x - kPanelWidth, screen.y));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  // No background: the window's clear is already under it, and a second full-size blended
+  // fill cost about 6 ms of every frame in software GL (bench gui).
   ImGui::Begin("field", nullptr,
                ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoCollapse);
+                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoBackground);
   if (session.view())
     if (auto click = viewport.draw(*session.view())) session.click(click->x, click->y);
   ImGui::End();

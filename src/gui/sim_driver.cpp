@@ -2,6 +2,10 @@
 
 #include <pthread.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <algorithm>
 #include <chrono>
 
@@ -55,19 +59,29 @@ void SimDriver::publish(bool with_diagnostics) {
   }
   r.diagnostics = r.diagnostics || with_diagnostics;
   bool replaced = false;
+  if (share_cores_) frame_lease_.queued();
   buffer_.publish(sim_->snapshot(r), &replaced);
-  std::lock_guard lock(mutex_);
-  ++status_.published;
-  if (replaced) ++status_.dropped;
-  status_.steps = sim_->stepsDone();
-  status_.time = sim_->time();
-  status_.in_effect = sim_->lattice().config();
-  if (with_diagnostics) status_.diagnostics = sim_->diagnostics();
+  if (replaced && share_cores_) frame_lease_.cancelled();  // the window never took the one it replaced
+  std::function<void()> wake;
+  {
+    std::lock_guard lock(mutex_);
+    ++status_.published;
+    if (replaced) ++status_.dropped;
+    status_.steps = sim_->stepsDone();
+    status_.time = sim_->time();
+    status_.in_effect = sim_->lattice().config();
+    if (with_diagnostics) status_.diagnostics = sim_->diagnostics();
+    wake = on_publish_;
+  }
+  if (wake) wake();
 }
 
 void SimDriver::loop() {
-  pthread_setname_np(pthread_self(), "simulation");
-  auto last_diagnostics = Clock::now(), last_publish = Clock::now();
+  pthread_setname_np(pthread_self(), "simulation");  // its OpenMP workers inherit the name
+  int threads_applied = 0;
+  // The view's updates keep to a schedule (next_publish, one interval after the last one due)
+  // so that they average the rate asked, not a little below it.
+  auto last_diagnostics = Clock::now(), next_publish = Clock::now();
   for (;;) {
     long n = 0;
     bool rebuild = false;
@@ -89,6 +103,10 @@ void SimDriver::loop() {
       done_mark = commands_sent_;
     }
     if (rebuild) buildNow(spec, setup);
+#ifdef _OPENMP
+    if (const int t = threads_.load(); t > 0 && t != threads_applied) omp_set_num_threads(threads_applied = t);
+#endif
+    if (threads_applied == 0) cores_.applyToSimulationThread();
     const long nodes = static_cast<long>(sim_->lattice().nx()) * sim_->lattice().ny();
     const auto t0 = Clock::now();
     if (n > 0) {
@@ -105,12 +123,16 @@ void SimDriver::loop() {
     // The end of a step command and a change always show their result; a playing run (or a
     // long step command) at most at the redraw rate. The health scan (a pass over the
     // lattice) goes with it.
-    const bool publish_due = settled || rebuild || n == 0 || secondsSince(last_publish) >= min_publish_interval_s_;
+    const bool publish_due = settled || rebuild || n == 0 || Clock::now() >= next_publish;
     const HealthReport health = n > 0 && publish_due ? sim_->checkHealth(max_mach_) : HealthReport{};
     if (publish_due) {
       const bool diagnostics_due = secondsSince(last_diagnostics) > 0.25 || n == 0;
       if (diagnostics_due) last_diagnostics = Clock::now();
-      last_publish = Clock::now();
+      const auto now = Clock::now();
+      const auto interval =
+          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(min_publish_interval_s_.load()));
+      next_publish += interval;
+      if (next_publish < now) next_publish = now + interval;  // behind by a whole interval: start again from now
       publish(diagnostics_due);
     } else {
       std::lock_guard lock(mutex_);

@@ -3,6 +3,7 @@
 // pause, step N, reset, rebuild) and parameter changes (through Run::post, applied between
 // two steps) and takes the newest snapshot from a SnapshotBuffer in LatestOnly mode, so the
 // simulation never waits for the window and the window never waits for a step.
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <functional>
@@ -18,6 +19,7 @@
 #include "sim/run.hpp"
 #include "sim/simulation.hpp"
 #include "sim/snapshot_buffer.hpp"
+#include "util/core_share.hpp"
 
 namespace thermosed {
 
@@ -69,14 +71,33 @@ class SimDriver {
   // While playing, a snapshot follows a chunk of steps only when 1/hz seconds have passed
   // since the last one (each costs the simulation thread a pass over the lattice).
   void setMaxRedrawRate(double hz) { min_publish_interval_s_ = hz > 0 ? 1.0 / hz : 0.0; }
+  double maxRedrawRate() const {
+    const double s = min_publish_interval_s_.load();
+    return s > 0 ? 1.0 / s : 0.0;
+  }
   int stepsPerRedraw() const { return steps_per_redraw_; }
   void setRequest(SnapshotRequest request);
+  // OpenMP threads of the simulation's steps; 0 (default) keeps the process's setting.
+  void setThreads(int n) { threads_ = std::max(0, n); }
+
+  // Called on the simulation thread after each snapshot it publishes (the window wakes up
+  // to draw it). Set it before play().
+  void setOnPublish(std::function<void()> f) {
+    std::lock_guard lock(mutex_);
+    on_publish_ = std::move(f);
+  }
 
   // Applied between two steps, on the simulation thread; a snapshot follows it even when paused.
   void post(Run::Change change);
 
   // The newest snapshot not yet taken, or nullptr (never blocks).
   std::shared_ptr<const Snapshot> takeSnapshot() { return buffer_.tryTake(); }
+  // The window has drawn and shown the snapshot it took: the core it borrowed goes back to
+  // the simulation. From a snapshot's publication to this call the simulation steps on one
+  // OpenMP thread fewer, so that the window's frame does not preempt a thread of a team
+  // whose partner then waits at the step's barrier (CoreShare).
+  void frameShown() { frame_lease_.finished(); }
+  void setShareCores(bool on) { share_cores_ = on; }
   DriverStatus status() const;
   // Blocks until every command sent so far has been carried out and its snapshot published
   // (scripts use this; `timeout_s` guards a test against a hang). False on timeout.
@@ -99,9 +120,16 @@ class SimDriver {
   long pending_steps_ = 0;
   long commands_sent_ = 0, commands_done_ = 0;
   std::vector<Run::Change> changes_;
+  std::function<void()> on_publish_;
   SnapshotRequest request_;
   std::atomic<int> steps_per_redraw_{10};
-  std::atomic<double> min_publish_interval_s_{1.0 / 30.0};
+  // 15 views a second by default: under software GL each one costs a frame of about 20 ms of
+  // CPU that the simulation's cores pay for (bench gui, README "The window").
+  std::atomic<double> min_publish_interval_s_{1.0 / 15.0};
+  std::atomic<int> threads_{0};
+  CoreShare cores_;
+  CoreShare::QueueLease frame_lease_{&cores_};
+  std::atomic<bool> share_cores_{true};
   DriverStatus status_;
   double max_mach_ = 0.3;
   std::thread thread_;

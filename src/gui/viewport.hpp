@@ -1,6 +1,6 @@
 #pragma once
-// The field view's place in the window: the texture drawn as an ImGui image filling the
-// space right of the panels, with zoom (mouse wheel, about the cursor) and pan (right or
+// The field view's place in the window: the texture copied (a framebuffer blit, in ImGui's
+// draw order) into the space right of the panels, with zoom (mouse wheel, about the cursor) and pan (right or
 // middle drag) as a crop of the texture, so the domain's aspect ratio stays what the scene
 // drew. Window pixels are counted from the top left.
 #include <Eigen/Core>
@@ -8,6 +8,9 @@
 #include <optional>
 
 #include "gui/field_view.hpp"
+
+struct ImDrawList;
+struct ImDrawCmd;
 
 namespace thermosed {
 
@@ -35,6 +38,15 @@ class Viewport {
   const std::optional<LatticePick>& hovered() const { return hovered_; }
 
  private:
+  // What the blit, run as an ImGui draw callback, copies where: framebuffer pixels, GL's
+  // bottom-left origin.
+  struct Blit {
+    unsigned fbo = 0;
+    int src[4] = {0, 0, 1, 1}, dst[4] = {0, 0, 1, 1};
+    bool exact = true;  // one texel per pixel: nearest, no filtering
+  };
+  static void blitField(const ImDrawList*, const ImDrawCmd* cmd);
+  Blit blit_;
   double zoom_ = 1.0, cx_ = 0.5, cy_ = 0.5;  // visible texture rect: centre, half size 0.5 / zoom
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero(), size_ = Eigen::Vector2d::Ones();
   Eigen::Vector2d texture_ = Eigen::Vector2d::Ones();
