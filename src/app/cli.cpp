@@ -60,6 +60,7 @@ int runCli(int argc, char** argv) {
   run_cmd->add_option("--movie", run.movie_path, "encode the frames into FILE.mp4 (ffmpeg)");
   run_cmd->add_flag("--every-frame", run.every_frame, "the simulation waits for the renderer (no dropped frames)");
   run_cmd->add_flag("--gui", run.interactive, "open the interactive window");
+  run_cmd->add_option("--group", run.study_group, "with --gui and a study case: the group to open (default: the first)");
   run_cmd->add_option("--script", run.script, "with --gui: replay the actions of FILE (README: The window)")
       ->check(CLI::ExistingFile);
   run_cmd->add_flag("--quiet", run.quiet, "no report and no progress output");

@@ -19,6 +19,7 @@ struct RunOptions : OutputOptions {
   std::vector<std::string> sets;  // --set KEY=VALUE, in order
   bool interactive = false;       // --gui
   std::string script;             // --script FILE: actions replayed in the window
+  std::string study_group;        // --group NAME: with --gui, a study case's group
 };
 
 struct ValidateOptions {

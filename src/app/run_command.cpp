@@ -20,12 +20,18 @@ int runCommand(const RunOptions& options) {
     std::fprintf(stderr, "thermosed: --script %s: needs --gui (a script drives the window)\n", options.script.c_str());
     return 2;
   }
+  if (!options.study_group.empty() && !options.interactive) {
+    std::fprintf(stderr, "thermosed: --group %s: needs --gui (`thermosed study` runs every group)\n",
+                 options.study_group.c_str());
+    return 2;
+  }
   if (options.interactive) {
 #ifdef THERMOSED_WITH_GUI
     GuiOptions gui;
     gui.case_path = options.case_path;
     gui.sets = options.sets;
     gui.script = options.script;
+    gui.study_group = options.study_group;
     gui.out_dir = options.out_dir;
     if (options.width) gui.width = *options.width, gui.height = *options.height;
     return runGui(gui);

@@ -14,6 +14,7 @@
 #include "gui/panels.hpp"
 #include "gui/script_player.hpp"
 #include "input/case_file.hpp"
+#include "study/mean_buoyancy.hpp"
 #include "study/study_spec.hpp"
 #include "render/frame_writer.hpp"
 #include "util/atomic_file.hpp"
@@ -154,16 +155,31 @@ int runGui(const GuiOptions& given) {
   LatticeSetup setup;
   std::vector<ScriptAction> script;
   try {
-    // A study case ([study], README "Studies") opens as its first group, as `thermosed study`
-    // builds it: the command line's --set, then the group's keys.
+    // A study case ([study], README "Studies") opens as one of its groups (--group, or the
+    // first), as `thermosed study` builds it: the command line's --set, then the group's keys,
+    // and the study's buoyancy reference.
     const CaseSpec probe = loadCase(options.case_path, options.sets, study::studySchema());
     if (const auto* st = probe.extensions.find<study::StudySpec>(); st && st->present) {
       study::checkStudyBase(probe);
-      const study::StudyGroup& group = st->groups.front();
-      for (std::string& s : study::groupSets(probe, group)) options.sets.push_back(std::move(s));
+      const study::StudyGroup* group = &st->groups.front();
+      if (!options.study_group.empty()) {
+        group = nullptr;
+        std::string names;
+        for (const auto& g : st->groups) {
+          if (g.name == options.study_group) group = &g;
+          names += (names.empty() ? "" : ", ") + g.name;
+        }
+        if (!group)
+          throw CaseError(options.case_path, 0, "--group", options.study_group,
+                          "is not a group of this study (its groups: " + names + ")");
+      }
+      for (std::string& s : study::groupSets(probe, *group)) options.sets.push_back(std::move(s));
       options.schema = &study::studySchema();
-      std::fprintf(stderr, "thermosed: %s is a study: the window runs its group \"%s\" (the first of %zu)\n",
-                   options.case_path.c_str(), group.name.c_str(), st->groups.size());
+      if (st->mean_reference) options.prepare_run = &study::addMeanBuoyancyStep;
+      std::fprintf(stderr, "thermosed: %s is a study: the window runs its group \"%s\" (%zu groups: --group NAME)\n",
+                   options.case_path.c_str(), group->name.c_str(), st->groups.size());
+    } else if (!options.study_group.empty()) {
+      throw CaseError(options.case_path, 0, "--group", options.study_group, "needs a study case (one with a [study] table)");
     }
     spec = loadCase(options.case_path, options.sets, options.tables());
     setup = convertUnits(spec);

@@ -36,7 +36,7 @@ const CaseSchema& GuiOptions::tables() const { return schema ? *schema : caseSch
 
 GuiSession::GuiSession(GuiOptions options, CaseSpec spec, LatticeSetup setup)
     : options_(std::move(options)), spec_(std::move(spec)), setup_(std::move(setup)) {
-  driver_ = std::make_unique<SimDriver>(spec_, setup_, request());
+  driver_ = std::make_unique<SimDriver>(spec_, setup_, request(), options_.prepare_run);
   feature_lines_ = featureReport(spec_, setup_);
 }
 

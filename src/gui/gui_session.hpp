@@ -31,6 +31,9 @@ struct GuiOptions {
   // The tables the case is read with: caseSchema(), or for a study case (a [study] table)
   // the study's, whose first group the window then runs (its keys are in `sets`).
   const CaseSchema* schema = nullptr;
+  std::string study_group;        // --group: a study case's group to open (empty: the first)
+  // Added to every run the window builds (a study group's mean buoyancy reference).
+  std::function<void(Run&, Simulation&)> prepare_run;
   const CaseSchema& tables() const;
 };
 

@@ -18,8 +18,9 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
 
-SimDriver::SimDriver(const CaseSpec& spec, const LatticeSetup& setup, SnapshotRequest request)
+SimDriver::SimDriver(const CaseSpec& spec, const LatticeSetup& setup, SnapshotRequest request, PrepareRun prepare)
     : spec_(spec), setup_(setup), request_(request) {
+  prepare_ = std::move(prepare);
   buildNow(spec_, setup_);  // on the caller's thread: a case that cannot be built fails here
   publish(true);
   thread_ = std::thread([this] { loop(); });
@@ -38,6 +39,7 @@ SimDriver::~SimDriver() {
 void SimDriver::buildNow(const CaseSpec& spec, const LatticeSetup& setup) {
   auto sim = buildSimulation(spec, setup);
   auto run = std::make_unique<Run>(*sim);
+  if (prepare_) prepare_(*run, *sim);
   std::lock_guard lock(mutex_);
   // Swapped under the lock: post() hands changes to run_ from the window's thread.
   run_.reset();

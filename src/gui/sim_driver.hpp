@@ -54,7 +54,10 @@ struct DriverStatus {
 class SimDriver {
  public:
   // Builds the simulation (throws CaseError like the command line) and starts the thread paused.
-  SimDriver(const CaseSpec& spec, const LatticeSetup& setup, SnapshotRequest request);
+  // `prepare`, if given, adds steps to every Run the driver builds (a study group's mean
+  // buoyancy reference), on the thread that builds it.
+  using PrepareRun = std::function<void(Run&, Simulation&)>;
+  SimDriver(const CaseSpec& spec, const LatticeSetup& setup, SnapshotRequest request, PrepareRun prepare = {});
   ~SimDriver();
   SimDriver(const SimDriver&) = delete;
   SimDriver& operator=(const SimDriver&) = delete;
@@ -121,6 +124,7 @@ class SimDriver {
   long commands_sent_ = 0, commands_done_ = 0;
   std::vector<Run::Change> changes_;
   std::function<void()> on_publish_;
+  PrepareRun prepare_;
   SnapshotRequest request_;
   std::atomic<int> steps_per_redraw_{10};
   // 15 views a second by default: under software GL each one costs a frame of about 20 ms of

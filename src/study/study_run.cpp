@@ -9,9 +9,8 @@
 #include <filesystem>
 #include <thread>
 
-#include "ibm/immersed_bodies.hpp"
 #include "input/case_file.hpp"
-#include "lattice/fields.hpp"
+#include "study/mean_buoyancy.hpp"
 #include "util/atomic_file.hpp"
 
 namespace thermosed::study {
@@ -48,22 +47,6 @@ PreparedStudy prepareStudy(const std::string& case_path, const std::vector<std::
 
 namespace {
 
-double heatContent(const Simulation& sim) {
-  if (!sim.lattice().config().thermal) return 0.0;
-  MacroFields m;
-  sim.lattice().computeMoments(m);
-  double s = 0.0;
-  for (double t : m.temperature) s += t;
-  return s;
-}
-
-double heatInjected(const Simulation& sim) {
-  double q = 0.0;
-  for (const auto& m : sim.modules())
-    if (const auto* ibm = dynamic_cast<const ibm::ImmersedBodies*>(m.get())) q += ibm->heatInjected();
-  return q;
-}
-
 GroupOutcome runOne(const PreparedGroup& g, OutputOptions out, const fs::path& study_dir, bool mean_reference) {
   GroupOutcome r;
   const fs::path dir = study_dir / g.name;
@@ -79,17 +62,7 @@ GroupOutcome runOne(const PreparedGroup& g, OutputOptions out, const fs::path& s
     CaseRun run(g.spec, g.setup, out);
     Simulation& sim = run.run().simulation();
     r.content_start = heatContent(sim);
-    if (mean_reference && sim.lattice().config().hasBuoyancy()) {
-      // In a closed adiabatic box the content is the start's plus what the particles spread,
-      // so <T> costs nothing per step. F = b (T - T_0) - b (<T> - T_0) = b (T - <T>).
-      const double nodes = static_cast<double>(sim.lattice().nx()) * sim.lattice().ny();
-      const double start = r.content_start, t0 = sim.lattice().config().reference_temperature;
-      const Eigen::Vector2d b = sim.lattice().config().buoyancy;
-      run.run().addStep("buoyancy_reference", 1, [&sim, nodes, start, t0, b](Run&) {
-        sim.lattice().setBodyForce(-b * ((start + heatInjected(sim)) / nodes - t0));
-        return StepOutcome{};
-      });
-    }
+    if (mean_reference) addMeanBuoyancyStep(run.run(), sim);
     r.status = run.execute();
     r.content_end = heatContent(sim);
     r.heat_injected = heatInjected(sim);

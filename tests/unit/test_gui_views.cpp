@@ -205,4 +205,32 @@ TEST(GuiViews, ClickedParticlesAreInTheSavedCase) {
       << readFile(dir.path() / "rerun.txt");
 }
 
+// A study case opens as the group --group names, with the study's mean buoyancy reference
+// (study_spec.hpp, physics.md §5.6): in the 504-disc cavity, group neumann's discs take heat
+// out of the closed box, so <T> falls below T_0 and the body force -b (<T> - T_0) points
+// along b. A name that is not a group is refused, naming the groups.
+TEST(GuiViews, StudyGroupChosenWithItsMeanBuoyancy) {
+  if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  TempDir dir;
+  std::string log;
+  ASSERT_EQ(runWindow(dir, "study-cavity-504.toml", "--group neumann", "step 20\ndump d.json\nquit\n", log), 0) << log;
+  const std::string d = readFile(dir.path() / "d.json");
+  EXPECT_TRUE(has(body(d, 0), "\"thermal\": \"neumann\"")) << body(d, 0);
+  const std::size_t at_f = d.find("\"body_force\""), at_b = d.find("\"buoyancy\"");
+  ASSERT_NE(at_f, std::string::npos);
+  ASSERT_NE(at_b, std::string::npos);
+  std::smatch mf, mb;
+  const std::regex pair(":\\s*\\[\\s*([-0-9.eE+]+),\\s*([-0-9.eE+]+)");
+  const std::string sf = d.substr(at_f), sb = d.substr(at_b);
+  ASSERT_TRUE(std::regex_search(sf, mf, pair)) << d;
+  ASSERT_TRUE(std::regex_search(sb, mb, pair)) << d;
+  const double f_dot_b = std::stod(mf[1]) * std::stod(mb[1]) + std::stod(mf[2]) * std::stod(mb[2]);
+  // Zero without the reference: a mean-reference study requires fluid.body_force = 0.
+  EXPECT_GT(f_dot_b, 0.0) << "body force " << mf[0] << ", buoyancy " << mb[0];
+
+  TempDir bad;
+  EXPECT_EQ(runWindow(bad, "study-cavity-504.toml", "--group nope", "quit\n", log), 2) << log;
+  EXPECT_TRUE(has(log, "--group = nope: is not a group of this study \\(its groups: dirichlet, neumann\\)")) << log;
+}
+
 #endif  // THERMOSED_WITH_GUI
