@@ -127,6 +127,7 @@ struct ViewState {
   std::string shown;   // what it shows now
   vtkNew<vtkRenderer> renderer;
   std::vector<float> values;               // the displayed field in display units, one per texel
+  std::vector<float> region_values;        // those of them inside render.region (its automatic range)
   std::vector<int> columns;                // the node column each texel column shows
   vtkNew<vtkUnsignedCharArray> rgb;        // the field's colours, one RGB triple per texel
   vtkNew<vtkImageData> image;              // texels across x up, scalars = rgb: the texture's input
@@ -603,6 +604,7 @@ struct ScenePipeline::Impl {
       std::tie(lo, hi) = gather([&](size_t k) { return std::sqrt(s.ux[k] * s.ux[k] + s.uy[k] * s.uy[k]) * c; });
       lo = 0;
     }
+    if (options.region) regionRange(v, s, shown, tw, th, *options.region, lo, hi);
     if (!(lo <= hi)) lo = 0, hi = 1;  // all NaN
     if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
       const double pad = std::max(1e-12, 0.5 * std::abs(hi));
@@ -655,6 +657,33 @@ struct ScenePipeline::Impl {
 
   // The node nearest the centre of texel i of `texels` spanning `nodes` nodes (the quad runs
   // from -0.5 to nodes - 0.5, so texel centres sit at (i + 0.5) nodes / texels - 0.5).
+  // With a region, the automatic range is the region's: the few degrees around a small
+  // heated body are what the zoom is for, and the domain's span would wash them out. The
+  // texels whose node lies in the region, from the values just gathered.
+  static void regionRange(ViewState& v, const Snapshot& s, const std::string& shown, int tw, int th,
+                          const std::array<double, 4>& r, double& lo, double& hi) {
+    auto inside = [](int node, double a, double b) { return node >= a && node <= b; };
+    std::vector<float>& in = v.region_values;
+    in.clear();
+    for (int j = 0; j < th; ++j) {
+      if (!inside(nodeOfTexel(j, th, s.ny), r[1], r[3])) continue;
+      for (int i = 0; i < tw; ++i)
+        if (inside(nodeOfTexel(i, tw, s.nx), r[0], r[2])) in.push_back(v.values[static_cast<size_t>(j) * tw + i]);
+    }
+    if (in.empty()) return;  // a region between nodes: keep the domain's range
+    if (shown == "vorticity") {
+      hi = robustAbsMax(in);
+      lo = -hi;
+      return;
+    }
+    double flo = INFINITY, fhi = -INFINITY;
+    for (const float x : in)
+      if (std::isfinite(x)) flo = std::min<double>(flo, x), fhi = std::max<double>(fhi, x);
+    if (!(flo <= fhi)) return;
+    lo = shown == "temperature" ? flo : 0.0;
+    hi = fhi;
+  }
+
   static int nodeOfTexel(int i, int texels, int nodes) {
     return texels == nodes ? i : std::min(nodes - 1, static_cast<int>((i + 0.5) * nodes / texels));
   }

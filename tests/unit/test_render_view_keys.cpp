@@ -141,10 +141,35 @@ TEST(RenderViewKeys, RegionDrawsTheBodyBiggerAndNothingOutsideIt) {
   const auto left = zoomed.latticeToPixel(0, 30, 12);
   ASSERT_GT(left[0], 0.0);
   EXPECT_TRUE(near(pixel(region_ctx, left), kBackground, 3));
-  EXPECT_TRUE(near(pixel(region_ctx, zoomed.latticeToPixel(0, 40, 12)), colorAt8(ColorMap::Inferno, 1.0), 3));
+  // The region holds only T = 1, and its automatic range is the region's (padded around the
+  // one value): the field shows T = 1 at its place on that bar.
+  const auto bar = zoomed.viewRange(0);
+  EXPECT_TRUE(near(pixel(region_ctx, zoomed.latticeToPixel(0, 40, 12)),
+                   colorAt8(ColorMap::Inferno, (1.0 - bar[0]) / (bar[1] - bar[0])), 3));
   const auto extent = zoomed.shownExtent();
   EXPECT_DOUBLE_EQ(extent[0], 36.0);
   EXPECT_DOUBLE_EQ(extent[3], 24.0);
+}
+
+TEST(RenderViewKeys, AutomaticRangeIsTheRegions) {
+  // T = 10 in the columns x < 20, and 0.5 + 0.1 y / 47 elsewhere: the region [36, 0, 60, 24]
+  // holds T in [0.5, 0.5 + 0.1 * 24 / 47] = [0.5, 0.5511]. Its colour bar must span that (with
+  // round limits around it, scene_pipeline.cpp setRange), not the domain's [0.5, 10].
+  Snapshot s = halves();
+  for (int j = 0; j < 48; ++j)
+    for (int i = 0; i < 64; ++i) s.temperature[j * 64 + i] = i < 20 ? 10.0f : static_cast<float>(0.5 + 0.1 * j / 47.0);
+  OffscreenContext region_ctx(320, 240), whole_ctx(320, 240);
+  SceneOptions r;
+  r.region = std::array<double, 4>{36, 0, 60, 24};
+  ScenePipeline zoomed(region_ctx.window(), r);
+  zoomed.update(s);
+  EXPECT_LE(zoomed.viewRange(0)[0], 0.5);
+  EXPECT_GE(zoomed.viewRange(0)[1], 0.5 + 0.1 * 24 / 47.0);
+  EXPECT_GT(zoomed.viewRange(0)[0], 0.3) << "the bar's round limits may widen the span, not by the domain's";
+  EXPECT_LT(zoomed.viewRange(0)[1], 1.0);
+  ScenePipeline whole(whole_ctx.window(), SceneOptions{});
+  whole.update(s);
+  EXPECT_GE(whole.viewRange(0)[1], 10.0);
 }
 
 TEST(RenderViewKeys, RegionIsInTheCaseLengthUnits) {
