@@ -818,6 +818,12 @@ void parseRenderTable(TableReader& t, CaseSpec& spec) {
       r.colormap == "default")
     r.colormap.clear();
   for (const char* field : {"temperature", "vorticity", "speed"}) {
+    std::string map;
+    if (t.readChoice(std::string(field) + "_colormap", map, {"default", "inferno", "viridis", "coolwarm", "grayscale"}) &&
+        map != "default")
+      r.colormaps[field] = map;
+  }
+  for (const char* field : {"temperature", "vorticity", "speed"}) {
     const std::string key = std::string(field) + "_range";
     std::vector<double> v;
     if (!t.read(key, v) || v.empty()) continue;  // [] is "automatic", so that an edit can undo a fixed range
@@ -983,6 +989,7 @@ void renderJson(const CaseSpec& s, Json& j) {
   o["particle_color"] = r.particle_color;
   o["glyphs"] = r.glyphs;
   o["colormap"] = r.colormap.empty() ? std::string("default") : r.colormap;
+  for (const auto& [field, map] : r.colormaps) o[field + "_colormap"] = map;
   for (const auto& [field, range] : r.ranges) o[field + "_range"] = Json(Json::Array{Json(range[0]), Json(range[1])});
   if (r.region) {
     const double unit = s.dx > 0 ? s.dx : 1.0;

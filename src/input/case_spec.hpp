@@ -107,6 +107,9 @@ struct RenderSpec {
   // [render].colormap: one map for every view ("inferno"|"viridis"|"coolwarm"|"grayscale");
   // "" (or "default") keeps each field's own: inferno temperature, viridis speed, coolwarm vorticity.
   std::string colormap;
+  // [render].temperature_colormap, .vorticity_colormap, .speed_colormap: that field's map,
+  // over [render].colormap (same names; absent or "default": the one above).
+  std::map<std::string, std::string> colormaps;
   // [render].temperature_range, .vorticity_range, .speed_range = [lo, hi] in the colour bar's
   // units: a fixed colour range for that field (absent or [] : automatic).
   std::map<std::string, std::array<double, 2>> ranges;

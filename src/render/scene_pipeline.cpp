@@ -167,6 +167,10 @@ void SceneOptions::validate() const {
   for (const auto& v : views)
     if (!isField(v)) throw std::invalid_argument("unknown render view \"" + v + "\" (temperature, vorticity, speed)");
   if (!colormap.empty()) colorMapFromName(colormap);
+  for (const auto& [field, map] : colormaps) {
+    if (!isField(field)) throw std::invalid_argument("bad [render]." + field + "_colormap (not a field)");
+    colorMapFromName(map);
+  }
   for (const auto& [field, r] : ranges)
     if (!isField(field) || !(r[1] > r[0]))
       throw std::invalid_argument("bad [render]." + field + "_range (a field's [lo, hi] with hi > lo)");
@@ -183,6 +187,7 @@ SceneOptions SceneOptions::fromRenderSpec(const RenderSpec& spec) {
   o.particle_color = spec.particle_color;
   o.glyphs = spec.glyphs;
   o.colormap = spec.colormap;
+  o.colormaps = spec.colormaps;
   o.ranges = spec.ranges;
   o.region = spec.region;
   o.validate();
@@ -411,6 +416,7 @@ struct ScenePipeline::Impl {
   }
 
   ColorMap mapFor(const std::string& field) const {
+    if (auto own = options.colormaps.find(field); own != options.colormaps.end()) return colorMapFromName(own->second);
     return options.colormap.empty() ? defaultColorMap(field) : colorMapFromName(options.colormap);
   }
 

@@ -33,6 +33,8 @@ struct SceneOptions {
   // One colour map for every view ("inferno" | "viridis" | "coolwarm" | "grayscale"); "" keeps
   // each field's own (colormap.hpp defaultColorMap).
   std::string colormap;
+  // A field's own map ("temperature" -> "grayscale"), over `colormap`.
+  std::map<std::string, std::string> colormaps;
   // Fixed colour-bar range of a field ("temperature", "vorticity", "speed"), in the bar's
   // units; a field not listed gets round limits around its data.
   std::map<std::string, std::array<double, 2>> ranges;

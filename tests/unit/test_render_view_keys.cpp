@@ -107,6 +107,26 @@ TEST(RenderViewKeys, FixedRangeAndGrayscaleGiveTheExpectedGrey) {
   EXPECT_TRUE(near(pixel(plain_ctx, plain_scene.latticeToPixel(0, 50, 40)), colorAt8(ColorMap::Inferno, 1.0), 3));
 }
 
+TEST(RenderViewKeys, AFieldsOwnColourMapOverridesTheCommonOne) {
+  // render.colormap = viridis for every view, but temperature_colormap = grayscale: the hot
+  // half at T = 1 over [0, 2] is grey 128 (as in the test above), not viridis' middle green.
+  OffscreenContext ctx(320, 240);
+  const CaseSpec spec = parseCaseText(kCase, "view.toml",
+                                      {"render.colormap=viridis", "render.temperature_colormap=grayscale",
+                                       "render.temperature_range=[0, 2]", "render.particle_color=fixed"},
+                                      caseSchema());
+  EXPECT_EQ(spec.render.colormaps.at("temperature"), "grayscale");
+  SceneOptions o = SceneOptions::fromRenderSpec(spec.render);
+  o.interpolate = false;
+  ScenePipeline scene(ctx.window(), o);
+  scene.update(halves());
+  ctx.render();
+  EXPECT_TRUE(near(pixel(ctx, scene.latticeToPixel(0, 50, 40)), {128, 128, 128}, 1));
+  const std::string bad = caseErrorOf({"render.speed_colormap=jet"});
+  EXPECT_NE(bad.find("render.speed_colormap"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("jet"), std::string::npos) << bad;
+}
+
 TEST(RenderViewKeys, RegionDrawsTheBodyBiggerAndNothingOutsideIt) {
   // The region [36, 0, 60, 24] (nodes) is 24 x 24 of the 64 x 48 domain: in a 320 x 240 frame the
   // scale is limited by the height either way, 148 px for 48 nodes against 148 px for 24, so the
