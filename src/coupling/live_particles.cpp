@@ -57,4 +57,20 @@ void applyParticleEdit(Simulation& sim, const CaseSpec& spec, const LatticeSetup
   if (running && built) running->setConfig(built->config());
 }
 
+void refreshHeatFluxes(Simulation& sim, const CaseSpec& spec, const LatticeSetup& setup) {
+  SimulationParts parts;
+  for (const Feature& f : features())
+    if (f.build) f.build(spec, setup, parts);
+  const BodyState& fresh = parts.bodies;
+  long first_free = -1;
+  for (std::size_t i = 0; i < fresh.size() && first_free < 0; ++i)
+    if (fresh.motion[i] == BodyMotion::Free) first_free = static_cast<long>(i);
+  BodyState& state = sim.bodies();
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    long j = fresh.indexOf(state.id[i]);
+    if (j < 0 && state.motion[i] == BodyMotion::Free) j = first_free;
+    if (j >= 0) state.heat_flux[i] = fresh.heat_flux[static_cast<std::size_t>(j)];
+  }
+}
+
 }  // namespace thermosed

@@ -27,4 +27,10 @@ std::string particleRebuildReason(const CaseSpec& now, const CaseSpec& next);
 // from it. The immersed boundary lays a body out anew when its condition changes.
 void applyParticleEdit(Simulation& sim, const CaseSpec& spec, const LatticeSetup& setup);
 
+// A live change of the thermal lattice (Pr, Ra, tau_g, ...) changes what a flux given as
+// heat_flux_dimensionless (q = value alpha / D, ibm/immersed_body_setup.cpp) or in physical
+// units is in lattice units. Sets every body's lattice heat flux, fixed or free, to what
+// `spec` and `setup` build now (matched by id; a clicked particle takes the case's first).
+void refreshHeatFluxes(Simulation& sim, const CaseSpec& spec, const LatticeSetup& setup);
+
 }  // namespace thermosed

@@ -68,6 +68,7 @@ bool GuiSession::edit(const std::string& key_value) {
     return false;
   }
   refused_.erase(key);
+  const double tau_g_before = setup_.lattice.tau_g;
   edits_.push_back(key_value);
   spec_ = std::move(out.spec);
   setup_ = std::move(out.setup);
@@ -88,6 +89,8 @@ bool GuiSession::edit(const std::string& key_value) {
     say("applied between steps: " + key_value + " (" + units + ")");
   } else {
     driver_->post(liveChange(setup_.lattice));
+    if (setup_.lattice.thermal && setup_.lattice.tau_g != tau_g_before)
+      driver_->post([spec = spec_, setup = setup_](Simulation& sim) { refreshHeatFluxes(sim, spec, setup); });
     say("applied between steps: " + key_value + " (" + units + ")");
   }
   return true;

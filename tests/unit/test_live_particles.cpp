@@ -93,6 +93,27 @@ TEST(LiveParticles, ThermalConditionSwitchesBetweenDirichletAndNeumannMidRun) {
   EXPECT_EQ(sim->stepsDone(), 800);
 }
 
+TEST(LiveParticles, ALiveChangeOfTauGRescalesADimensionlessFlux) {
+  // heat_flux_dimensionless = -1 is q = -alpha / d in lattice units (ibm/immersed_body_setup.cpp),
+  // alpha = (tau_g - 1/2) / 3. Taking heat.tau from 0.8 to 0.6 between two steps must take the
+  // disc's lattice flux from -0.1 / d to -(0.1 / 3) / d: what a fresh build gives, not the old value.
+  std::string text = boxWithDisc();
+  text.replace(text.find("heat_flux = -2e-3"), 17, "heat_flux_dimensionless = -1.0");
+  const std::vector<std::string> neumann{"particles.thermal=neumann"};
+  const CaseSpec a = parseCaseText(text, "box.toml", neumann, caseSchema());
+  auto sim = buildSimulation(a, convertUnits(a));
+  const double d = 10.0;
+  EXPECT_NEAR(sim->bodies().heat_flux[0], -(0.8 - 0.5) / 3.0 / d, 1e-12);
+  sim->step();
+  std::vector<std::string> edited = neumann;
+  edited.push_back("heat.tau=0.6");
+  const CaseSpec b = parseCaseText(text, "box.toml", edited, caseSchema());
+  const LatticeSetup sb = convertUnits(b);
+  refreshHeatFluxes(*sim, b, sb);
+  EXPECT_NEAR(sim->bodies().heat_flux[0], -(0.6 - 0.5) / 3.0 / d, 1e-12);
+  EXPECT_EQ(sim->stepsDone(), 1);  // no restart
+}
+
 TEST(LiveParticles, SwitchToOrFromNoneNeedsARebuild) {
   const std::string text = boxWithDisc();
   const CaseSpec a = parseCaseText(text, "box.toml", {}, caseSchema());
