@@ -129,7 +129,7 @@ Sweep loadSweep(const std::string& path) {
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const toml::table& t = *problems[i].as_table();
     const std::string at = "problem[" + std::to_string(i) + "].";
-    r.onlyKeys(t, at, {"name", "case", "measure", "set", "quick", "storage", "axis"});
+    r.onlyKeys(t, at, {"name", "case", "measure", "set", "quick", "storage", "shipped_storage", "axis"});
     SweepProblem p;
     p.name = r.string(t, at, "name", true);
     if (!names.insert(p.name).second) r.fail(t.get("name"), at + "name", "appears twice");
@@ -149,7 +149,17 @@ Sweep loadSweep(const std::string& path) {
                                 where + "option"));
       }
     }
-    if (storage && r.boolean(t, at, "storage", true)) p.axes.push_back(*storage);
+    if (storage && r.boolean(t, at, "storage", true)) {
+      // A case that ships with another storage than the axis' default names it, so that its
+      // shipped row is the case as it is in cases/ (e.g. shipped_storage = "float").
+      SweepAxis own = *storage;
+      if (const std::string shipped = r.string(t, at, "shipped_storage", false); !shipped.empty()) {
+        bool found = false;
+        for (SweepOption& o : own.options) found |= (o.is_default = o.label == shipped);
+        if (!found) r.fail(t.get("shipped_storage"), at + "shipped_storage", "is not a label of the storage axis");
+      }
+      p.axes.push_back(std::move(own));
+    }
     sweep.problems.push_back(std::move(p));
   }
   return sweep;

@@ -2,6 +2,7 @@
 // Pareto marks, the skipped storage, and the sweep file's errors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <sstream>
 
 #include "bench/accuracy_bench.hpp"
@@ -69,6 +70,43 @@ TEST(AccuracyBench, TinySweep) {
   EXPECT_LT(trt, 1e-4);
   EXPECT_GT(bgk, 1e-3);
   EXPECT_LT(bgk, 0.1);
+}
+
+TEST(AccuracyBench, ShippedRowIsTheCaseAsItShipsIncludingItsStorage) {
+  // cases/settling-disc-stokes.toml and cases/heated-cylinder-dirichlet.toml store their
+  // populations in float; the cavity in double (its default). The shipped variant of each
+  // problem (sweepVariants puts it first) must say so, or "faster than shipped" is wrong.
+  const Sweep sweep = loadSweep(THERMOSED_SOURCE_DIR "/cases/sweeps/accuracy.toml");
+  auto shippedStorage = [&](const std::string& name) -> std::string {
+    for (const SweepProblem& p : sweep.problems)
+      if (p.name == name) {
+        const auto variants = sweepVariants(p, false);
+        if (variants.empty() || !variants.front().is_default) return "no shipped variant";
+        for (const auto& [axis, option] : variants.front().labels)
+          if (axis == "storage") return option;
+        return "no storage axis";
+      }
+    return "no such problem";
+  };
+  EXPECT_EQ(shippedStorage("settling"), "float");
+  EXPECT_EQ(shippedStorage("cylinder"), "float");
+  EXPECT_EQ(shippedStorage("cavity-ra1e4"), "double");
+  for (const char* c : {"settling-disc-stokes.toml", "heated-cylinder-dirichlet.toml"}) {
+    const std::string text = readFile(std::filesystem::path(THERMOSED_SOURCE_DIR "/cases") / c);
+    EXPECT_NE(text.find("precision = \"float\""), std::string::npos) << c;
+  }
+  TempDir dir;
+  const auto bad = dir.write("bad.toml", "storage = [{ label = \"double\", set = [], default = true }]\n"
+                                         "[[problem]]\nname = \"p\"\ncase = \"p.toml\"\nmeasure = \"x\"\n"
+                                         "shipped_storage = \"half\"\n");
+  dir.write("p.toml", "");
+  try {
+    loadSweep(bad.string());
+    FAIL() << "no error";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("shipped_storage"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("half"), std::string::npos) << e.what();
+  }
 }
 
 TEST(AccuracyBench, BadSweepFileNamesFileKeyAndValue) {
