@@ -16,6 +16,22 @@ particles::ParticleDynamics* dynamicsOf(const std::vector<std::unique_ptr<Simula
   return nullptr;
 }
 
+// What `spec` builds now (the bodies and modules, not the lattice), and its first free body
+// (a particle added by a click takes its values), -1 if none.
+struct FreshBuild {
+  SimulationParts parts;
+  long first_free = -1;
+};
+
+FreshBuild buildFresh(const CaseSpec& spec, const LatticeSetup& setup) {
+  FreshBuild b;
+  for (const Feature& f : features())
+    if (f.build) f.build(spec, setup, b.parts);
+  for (std::size_t i = 0; i < b.parts.bodies.size() && b.first_free < 0; ++i)
+    if (b.parts.bodies.motion[i] == BodyMotion::Free) b.first_free = static_cast<long>(i);
+  return b;
+}
+
 }  // namespace
 
 bool isLiveParticleKey(const std::string& key) {
@@ -36,13 +52,10 @@ std::string particleRebuildReason(const CaseSpec& now, const CaseSpec& next) {
 }
 
 void applyParticleEdit(Simulation& sim, const CaseSpec& spec, const LatticeSetup& setup) {
-  SimulationParts parts;
-  for (const Feature& f : features())
-    if (f.build) f.build(spec, setup, parts);
+  const FreshBuild built_now = buildFresh(spec, setup);
+  const SimulationParts& parts = built_now.parts;
   const BodyState& fresh = parts.bodies;
-  long first = -1;
-  for (std::size_t i = 0; i < fresh.size() && first < 0; ++i)
-    if (fresh.motion[i] == BodyMotion::Free) first = static_cast<long>(i);
+  const long first = built_now.first_free;
   BodyState& state = sim.bodies();
   for (std::size_t i = 0; i < state.size() && first >= 0; ++i) {
     if (state.motion[i] != BodyMotion::Free) continue;
@@ -58,13 +71,9 @@ void applyParticleEdit(Simulation& sim, const CaseSpec& spec, const LatticeSetup
 }
 
 void refreshHeatFluxes(Simulation& sim, const CaseSpec& spec, const LatticeSetup& setup) {
-  SimulationParts parts;
-  for (const Feature& f : features())
-    if (f.build) f.build(spec, setup, parts);
-  const BodyState& fresh = parts.bodies;
-  long first_free = -1;
-  for (std::size_t i = 0; i < fresh.size() && first_free < 0; ++i)
-    if (fresh.motion[i] == BodyMotion::Free) first_free = static_cast<long>(i);
+  const FreshBuild built_now = buildFresh(spec, setup);
+  const BodyState& fresh = built_now.parts.bodies;
+  const long first_free = built_now.first_free;
   BodyState& state = sim.bodies();
   for (std::size_t i = 0; i < state.size(); ++i) {
     long j = fresh.indexOf(state.id[i]);
