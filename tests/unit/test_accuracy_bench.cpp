@@ -2,7 +2,9 @@
 // Pareto marks, the skipped storage, and the sweep file's errors.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "bench/accuracy_bench.hpp"
@@ -107,6 +109,35 @@ TEST(AccuracyBench, ShippedRowIsTheCaseAsItShipsIncludingItsStorage) {
     EXPECT_NE(std::string(e.what()).find("shipped_storage"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("half"), std::string::npos) << e.what();
   }
+}
+
+TEST(AccuracyBench, QuickSweepOfTheShippedFileRunsAndItsShippedCasesMeetTheirReferences) {
+  // `thermosed bench accuracy --quick` on cases/sweeps/accuracy.toml (16 s on two quiet cores).
+  // Every run must end steady or completed, none diverged or failed, and the shipped settings
+  // must keep the accuracy the README promises: the cavity's Nu within 0.1% of de Vahl Davis
+  // (1983, 2.243; measured 0.0497%), the Poiseuille profile to 1e-6 of the parabola (4.3e-9),
+  // Taylor-Green within 1% of the analytic decay (0.485%).
+  TempDir dir;
+  const std::string out = (dir.path() / "acc").string();
+  const std::string cmd = std::string(THERMOSED_BINARY) + " bench accuracy --quick --sweep " + THERMOSED_SOURCE_DIR +
+                          "/cases/sweeps/accuracy.toml --out " + out + " > " + (dir.path() / "log.txt").string() +
+                          " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << readFile(dir.path() / "log.txt");
+  const auto rows = csvRows(readFile(std::filesystem::path(out) / "accuracy.csv"));
+  ASSERT_GT(rows.size(), 20u);
+  std::map<std::string, double> shipped;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    if (r.size() < 12 || r[4] == "skipped") continue;
+    EXPECT_TRUE(r[4] == "steady" || r[4] == "completed") << r[0] << " " << r[2] << ": " << r[4];
+    if (r[3] == "1") shipped[r[0] + "." + r[1]] = std::stod(r[10]);
+  }
+  ASSERT_TRUE(shipped.count("cavity-ra1e4.nusselt"));
+  EXPECT_LT(shipped["cavity-ra1e4.nusselt"], 1e-3);
+  ASSERT_TRUE(shipped.count("poiseuille.l2"));
+  EXPECT_LT(shipped["poiseuille.l2"], 1e-6);
+  ASSERT_TRUE(shipped.count("taylor-green.l2"));
+  EXPECT_LT(shipped["taylor-green.l2"], 0.01);
 }
 
 TEST(AccuracyBench, BadSweepFileNamesFileKeyAndValue) {
