@@ -95,6 +95,16 @@ int benchGui(const GuiBenchOptions& o) {
   const double w = 0.5 * (window[0].steps_per_s + window[1].steps_per_s);
   const double views = 0.5 * (window[0].snapshots_per_s + window[1].snapshots_per_s);
   const double ratio = w / h;
+  // Each block's CPU use, in the ABBA order.
+  struct Block {
+    const char* label;
+    const CpuUsage& cpu;
+    double wall_s;
+  };
+  const Block blocks[4] = {{"headless", headless_cpu[0], o.seconds},
+                           {"window  ", window[0].cpu, window[0].wall_s},
+                           {"window  ", window[1].cpu, window[1].wall_s},
+                           {"headless", headless_cpu[1], o.seconds}};
   if (o.json) {
     Json j = Json::object();
     j["case"] = o.case_path;
@@ -110,10 +120,7 @@ int benchGui(const GuiBenchOptions& o) {
     j["window_sim_threads"] = o.window_sim_threads;
     j["max_fps"] = o.max_fps;
     Json cores = Json::array();
-    cores.push_back(coresJson(headless_cpu[0], o.seconds));
-    cores.push_back(coresJson(window[0].cpu, window[0].wall_s));
-    cores.push_back(coresJson(window[1].cpu, window[1].wall_s));
-    cores.push_back(coresJson(headless_cpu[1], o.seconds));
+    for (const Block& b : blocks) cores.push_back(coresJson(b.cpu, b.wall_s));
     j["cores_per_block"] = cores;
     std::printf("%s\n", j.dump().c_str());
   } else {
@@ -128,10 +135,7 @@ int benchGui(const GuiBenchOptions& o) {
     std::printf("  longest window frame %.1f ms of work (target <= 50 ms; its wait for events and snapshots left out)\n",
                 std::max(window[0].longest_frame_ms, window[1].longest_frame_ms));
     std::printf("  cores used, per block (CPU seconds per second; \"simulation\" is the window's simulation thread and its OpenMP team):\n");
-    std::printf("    headless  %s\n", coresLine(headless_cpu[0], o.seconds).c_str());
-    std::printf("    window    %s\n", coresLine(window[0].cpu, window[0].wall_s).c_str());
-    std::printf("    window    %s\n", coresLine(window[1].cpu, window[1].wall_s).c_str());
-    std::printf("    headless  %s\n", coresLine(headless_cpu[1], o.seconds).c_str());
+    for (const Block& b : blocks) std::printf("    %s  %s\n", b.label, coresLine(b.cpu, b.wall_s).c_str());
   }
   return 0;
 }

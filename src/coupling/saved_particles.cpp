@@ -14,15 +14,19 @@ namespace {
 
 toml::array pair(const Eigen::Vector2d& v) { return toml::array{v.x(), v.y()}; }
 
+std::string formatted(const toml::table& root) {
+  std::ostringstream out;
+  out << toml::toml_formatter(root) << "\n";
+  return out.str();
+}
+
 toml::table particleTable(const particles::ParticleSpec& p, const Eigen::Vector2d& position_nodes,
                           const Eigen::Vector2d& velocity, double angular_velocity, double unit) {
   toml::table t;
   t.insert("position", pair(position_nodes * unit));
   t.insert("diameter", p.diameter * unit);
   t.insert("density_ratio", p.density_ratio);
-  t.insert("thermal", p.thermal == ThermalCondition::Dirichlet ? "dirichlet"
-                      : p.thermal == ThermalCondition::Neumann ? "neumann"
-                                                               : "none");
+  t.insert("thermal", thermalConditionName(p.thermal));
   if (p.thermal == ThermalCondition::Dirichlet) t.insert("temperature", p.temperature);
   if (p.heat_flux_dimensionless)
     t.insert("heat_flux_dimensionless", *p.heat_flux_dimensionless);
@@ -52,9 +56,7 @@ std::string caseTextWithParticles(const std::string& text, const CaseSpec& spec,
   const auto* list = spec.extensions.find<particles::ParticleList>();
   if (!list || list->particles.empty()) {
     if (!added.empty()) throw std::runtime_error("the case has no particle to copy for the added ones");
-    std::ostringstream out;
-    out << toml::toml_formatter(root) << "\n";
-    return out.str();
+    return formatted(root);
   }
   // Lengths in metres with domain.dx (node i at i dx), else nodes; velocities stay in the
   // case's units, as the spec holds them.
@@ -73,9 +75,7 @@ std::string caseTextWithParticles(const std::string& text, const CaseSpec& spec,
   }
   root.erase("particle");
   if (!particles.empty()) root.insert("particle", std::move(particles));
-  std::ostringstream out;
-  out << toml::toml_formatter(root) << "\n";
-  return out.str();
+  return formatted(root);
 }
 
 }  // namespace thermosed

@@ -108,11 +108,9 @@ std::array<double, 2> FieldView::toLattice(int view, double px, double py) const
 std::optional<LatticePick> FieldView::pick(double px, double py) const {
   if (!snapshot_) return std::nullopt;
   for (int k = 0; k < scene_->viewCount(); ++k) {
-    // The view maps lattice to pixels affinely: two points give its scale and offset.
-    const auto p0 = scene_->latticeToPixel(k, 0, 0), p1 = scene_->latticeToPixel(k, 1, 1);
-    const double sx = p1[0] - p0[0], sy = p1[1] - p0[1];
-    if (sx == 0 || sy == 0) continue;
-    const double x = (px - p0[0]) / sx, y = (py - p0[1]) / sy;
+    // A view not laid out yet maps every point to one pixel: x, y come out infinite or NaN
+    // and fail the test below.
+    const auto [x, y] = toLattice(k, px, py);
     if (x >= -0.5 && x <= snapshot_->nx - 0.5 && y >= -0.5 && y <= snapshot_->ny - 0.5) return LatticePick{k, x, y};
   }
   return std::nullopt;

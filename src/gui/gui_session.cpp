@@ -256,9 +256,7 @@ void GuiSession::dump(const std::string& path, double frame_rate) {
     for (std::size_t i = 0; i < b.size(); ++i) {
       Json q = Json::object();
       q["id"] = b.id[i];
-      q["thermal"] = b.thermal[i] == ThermalCondition::Dirichlet ? "dirichlet"
-                     : b.thermal[i] == ThermalCondition::Neumann ? "neumann"
-                                                                 : "none";
+      q["thermal"] = thermalConditionName(b.thermal[i]);
       q["temperature"] = b.temperature[i];
       q["heat_flux"] = b.heat_flux[i];
       q["heat_rate"] = b.heat_rate[i];

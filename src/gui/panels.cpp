@@ -59,10 +59,7 @@ std::vector<ParamRow> parameterRows(const CaseSpec& s) {
   // The particles' thermal condition and the contact constants change live (coupling/live_particles).
   if (const auto* list = s.extensions.find<particles::ParticleList>(); list && !list->particles.empty() && s.heat.enabled) {
     const particles::ParticleSpec& p = list->particles.front();
-    const char* thermal = p.thermal == ThermalCondition::Dirichlet ? "\"dirichlet\""
-                          : p.thermal == ThermalCondition::Neumann ? "\"neumann\""
-                                                                   : "\"none\"";
-    rows.push_back({"particles.thermal", "particle thermal", thermal});
+    rows.push_back({"particles.thermal", "particle thermal", std::string("\"") + thermalConditionName(p.thermal) + "\""});
     rows.push_back({"particles.temperature", "particle T", number(p.temperature)});
     if (p.heat_flux_dimensionless)
       rows.push_back({"particles.heat_flux_dimensionless", "particle q d/(k dT)", number(*p.heat_flux_dimensionless)});

@@ -61,9 +61,9 @@ void SimDriver::publish(bool with_diagnostics) {
   }
   r.diagnostics = r.diagnostics || with_diagnostics;
   bool replaced = false;
-  if (share_cores_) frame_lease_.queued();
+  frame_lease_.queued();
   buffer_.publish(sim_->snapshot(r), &replaced);
-  if (replaced && share_cores_) frame_lease_.cancelled();  // the window never took the one it replaced
+  if (replaced) frame_lease_.cancelled();  // the window never took the one it replaced
   std::function<void()> wake;
   {
     std::lock_guard lock(mutex_);

@@ -100,7 +100,6 @@ class SimDriver {
   // OpenMP thread fewer, so that the window's frame does not preempt a thread of a team
   // whose partner then waits at the step's barrier (CoreShare).
   void frameShown() { frame_lease_.finished(); }
-  void setShareCores(bool on) { share_cores_ = on; }
   DriverStatus status() const;
   // Blocks until every command sent so far has been carried out and its snapshot published
   // (scripts use this; `timeout_s` guards a test against a hang). False on timeout.
@@ -133,7 +132,6 @@ class SimDriver {
   std::atomic<int> threads_{0};
   CoreShare cores_;
   CoreShare::QueueLease frame_lease_{&cores_};
-  std::atomic<bool> share_cores_{true};
   DriverStatus status_;
   double max_mach_ = 0.3;
   std::thread thread_;

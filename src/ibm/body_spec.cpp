@@ -4,15 +4,6 @@
 
 namespace thermosed::ibm {
 
-std::string thermalConditionName(ThermalCondition c) {
-  switch (c) {
-    case ThermalCondition::None: return "none";
-    case ThermalCondition::Dirichlet: return "dirichlet";
-    case ThermalCondition::Neumann: return "neumann";
-  }
-  return "?";
-}
-
 BodyNumerics BodySpec::numerics() const {
   BodyNumerics n;
   n.fluid_inside = fluid_inside;

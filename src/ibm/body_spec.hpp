@@ -86,6 +86,4 @@ struct BodySpec {
 // Throws std::runtime_error when a spec is impossible (non-positive diameter, ...).
 void validateBodySpec(const BodySpec& spec);
 
-std::string thermalConditionName(ThermalCondition c);
-
 }  // namespace thermosed::ibm

@@ -814,16 +814,11 @@ void parseRenderTable(TableReader& t, CaseSpec& spec) {
   t.readNonNegative("trajectory_length", r.trajectory_length);
   t.readChoice("particle_color", r.particle_color, {"temperature", "heat_rate", "fixed"});
   t.read("glyphs", r.glyphs);
-  if (t.readChoice("colormap", r.colormap, {"default", "inferno", "viridis", "coolwarm", "grayscale"}) &&
-      r.colormap == "default")
-    r.colormap.clear();
+  const std::vector<std::string> maps{"default", "inferno", "viridis", "coolwarm", "grayscale"};
+  if (t.readChoice("colormap", r.colormap, maps) && r.colormap == "default") r.colormap.clear();
   for (const char* field : {"temperature", "vorticity", "speed"}) {
     std::string map;
-    if (t.readChoice(std::string(field) + "_colormap", map, {"default", "inferno", "viridis", "coolwarm", "grayscale"}) &&
-        map != "default")
-      r.colormaps[field] = map;
-  }
-  for (const char* field : {"temperature", "vorticity", "speed"}) {
+    if (t.readChoice(std::string(field) + "_colormap", map, maps) && map != "default") r.colormaps[field] = map;
     const std::string key = std::string(field) + "_range";
     std::vector<double> v;
     if (!t.read(key, v) || v.empty()) continue;  // [] is "automatic", so that an edit can undo a fixed range
@@ -1117,6 +1112,13 @@ void applySet(toml::table& root, const std::string& arg, ParseContext& ctx) {
   ctx.set_paths.push_back(path);  // normalised: "body[0].diameter"
 }
 
+// A case's TOML as text, in toml++'s formatting (comments dropped).
+std::string formatted(const toml::table& root) {
+  std::ostringstream out;
+  out << toml::toml_formatter(root) << "\n";
+  return out.str();
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------
@@ -1139,15 +1141,10 @@ std::string caseTextWithSets(const std::string& path, const std::vector<std::str
   ctx.file = path;
   ctx.spec = &spec;
   for (const auto& s : sets) applySet(root, s, ctx);
-  auto text_of = [&] {
-    std::ostringstream out;
-    out << toml::toml_formatter(root) << "\n";
-    return out.str();
-  };
-  if (!features) return text_of();
+  if (!features) return formatted(root);
   // Each round wraps one such word; a case has only a few list keys.
   for (int round = 0; round < 64; ++round) {
-    const std::string out = text_of();
+    const std::string out = formatted(root);
     try {
       parseCaseText(out, path, {}, *features);
       return out;
@@ -1166,7 +1163,7 @@ std::string caseTextWithSets(const std::string& path, const std::vector<std::str
       table->insert_or_assign(e.key().substr(dot + 1), std::move(list));
     }
   }
-  return text_of();
+  return formatted(root);
 }
 
 std::string caseTextWithoutTable(const std::string& text, const std::string& name) {
@@ -1177,9 +1174,7 @@ std::string caseTextWithoutTable(const std::string& text, const std::string& nam
     throw CaseError("", static_cast<int>(e.source().begin.line), "", "", "invalid TOML: " + std::string(e.description()));
   }
   root.erase(name);
-  std::ostringstream out;
-  out << toml::toml_formatter(root) << "\n";
-  return out.str();
+  return formatted(root);
 }
 
 CaseSpec parseCaseText(const std::string& text, const std::string& source_name, const std::vector<std::string>& sets,

@@ -227,9 +227,7 @@ void particlesToJson(const CaseSpec& spec, Json& out) {
     j["diameter_nodes"] = q.diameter;
     j["density_ratio"] = q.density_ratio;
     j["internal_fluid"] = q.internal_fluid ? "on" : "off";
-    j["thermal"] = q.thermal == ThermalCondition::Dirichlet ? "dirichlet"
-                   : q.thermal == ThermalCondition::Neumann ? "neumann"
-                                                            : "none";
+    j["thermal"] = thermalConditionName(q.thermal);
     if (q.thermal == ThermalCondition::Dirichlet) j["temperature"] = q.temperature;
     if (q.heat_flux) j["heat_flux"] = *q.heat_flux;
     if (q.heat_flux_dimensionless) j["heat_flux_dimensionless"] = *q.heat_flux_dimensionless;

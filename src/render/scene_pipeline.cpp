@@ -85,6 +85,14 @@ double robustAbsMax(const std::vector<float>& v) {
   return a[k];
 }
 
+// The range of the finite values ([inf, -inf] when there are none).
+std::pair<double, double> finiteRange(const std::vector<float>& v) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const float x : v)
+    if (std::isfinite(x)) lo = std::min<double>(lo, x), hi = std::max<double>(hi, x);
+  return {lo, hi};
+}
+
 // The tick spacing for a span: 1, 2 or 5 times a power of ten, about a quarter of it.
 double niceStep(double span) {
   if (!(span > 0) || !std::isfinite(span)) return 1.0;
@@ -591,11 +599,7 @@ struct ScenePipeline::Impl {
           pass(row, [&](int i) { return v.columns[i]; });
       }
       if (std::isfinite(lo) && std::isfinite(hi)) return std::pair<double, double>{lo, hi};
-      // An infinite value (a run blowing up): the range of the finite ones, the slow way.
-      double flo = INFINITY, fhi = -INFINITY;
-      for (const float x : v.values)
-        if (std::isfinite(x)) flo = std::min<double>(flo, x), fhi = std::max<double>(fhi, x);
-      return std::pair{flo, fhi};
+      return finiteRange(v.values);  // an infinite value (a run blowing up): the slow way
     };
     double lo, hi;
     if (shown == "temperature") {
@@ -661,8 +665,6 @@ struct ScenePipeline::Impl {
     return std::clamp(static_cast<int>(std::ceil(nodes / nodes_per_pixel)), 1, nodes);
   }
 
-  // The node nearest the centre of texel i of `texels` spanning `nodes` nodes (the quad runs
-  // from -0.5 to nodes - 0.5, so texel centres sit at (i + 0.5) nodes / texels - 0.5).
   // With a region, the automatic range is the region's: the few degrees around a small
   // heated body are what the zoom is for, and the domain's span would wash them out. The
   // texels whose node lies in the region, from the values just gathered.
@@ -682,14 +684,14 @@ struct ScenePipeline::Impl {
       lo = -hi;
       return;
     }
-    double flo = INFINITY, fhi = -INFINITY;
-    for (const float x : in)
-      if (std::isfinite(x)) flo = std::min<double>(flo, x), fhi = std::max<double>(fhi, x);
+    const auto [flo, fhi] = finiteRange(in);
     if (!(flo <= fhi)) return;
     lo = shown == "temperature" ? flo : 0.0;
     hi = fhi;
   }
 
+  // The node nearest the centre of texel i of `texels` spanning `nodes` nodes (the quad runs
+  // from -0.5 to nodes - 0.5, so texel centres sit at (i + 0.5) nodes / texels - 0.5).
   static int nodeOfTexel(int i, int texels, int nodes) {
     return texels == nodes ? i : std::min(nodes - 1, static_cast<int>((i + 0.5) * nodes / texels));
   }

@@ -6,6 +6,15 @@
 
 namespace thermosed {
 
+const char* thermalConditionName(ThermalCondition c) {
+  switch (c) {
+    case ThermalCondition::None: return "none";
+    case ThermalCondition::Dirichlet: return "dirichlet";
+    case ThermalCondition::Neumann: return "neumann";
+  }
+  return "?";
+}
+
 namespace {
 
 constexpr const char* kSection = "body_state";

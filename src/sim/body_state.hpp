@@ -26,6 +26,8 @@ enum class BodyMotion : std::uint8_t {
 };
 
 enum class ThermalCondition : std::uint8_t { None, Dirichlet, Neumann };
+// "none", "dirichlet" or "neumann": the case files' word for it.
+const char* thermalConditionName(ThermalCondition c);
 
 // One body's initial values (what add() takes).
 struct BodyInit {
