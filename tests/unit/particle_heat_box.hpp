@@ -18,6 +18,22 @@ inline std::string closedAdiabaticBoxCase(const std::string& name) {
   return text;
 }
 
+// The box with one neutral disc of d = 10 held at its centre (no gravity) and at T = 2 in the
+// fluid at T = 1; its Neumann flux, when a test switches to it, is q = -2e-3 (heat in).
+inline std::string heldHotDiscCase(const std::string& name) {
+  return closedAdiabaticBoxCase(name) + R"(
+[particles]
+diameter = 10
+density_ratio = 1.0
+gravity = [0.0, 0.0]
+thermal = "dirichlet"
+temperature = 2.0
+heat_flux = -2e-3
+[[particle]]
+position = [32.0, 48.0]
+)";
+}
+
 // The lattice's heat content sum T dx^2 (raw sum g: the module has cleared its source).
 inline double heatContent(const Simulation& sim) {
   MacroFields m;

@@ -124,16 +124,7 @@ TEST(GuiViews, ThermalConditionAndContactChangeLiveWithoutRestart) {
   TempDir dir;
   // One neutral disc of d = 10 at T = 2 in fluid at T = 1 (the closed adiabatic box of the
   // particle heat tests); its Neumann flux q = -2e-3 takes heat in.
-  const auto case_file = dir.write("box.toml", thermosed::testing_boxes::closedAdiabaticBoxCase("live-box") + R"(
-[particles]
-diameter = 10
-density_ratio = 1.0
-gravity = [0.0, 0.0]
-thermal = "dirichlet"
-temperature = 2.0
-heat_flux = -2e-3
-[[particle]]
-position = [32.0, 48.0]
+  const auto case_file = dir.write("box.toml", thermosed::testing_boxes::heldHotDiscCase("live-box") + R"(
 [contact]
 model = "spring-dashpot"
 stiffness = 1.0

@@ -23,19 +23,7 @@ using namespace thermosed;
 namespace {
 
 // One held-in-place (no gravity, neutral) disc of d = 10 in the closed adiabatic box at T = 1.
-std::string boxWithDisc() {
-  return testing_boxes::closedAdiabaticBoxCase("live-heat") + R"(
-[particles]
-diameter = 10
-density_ratio = 1.0
-gravity = [0.0, 0.0]
-thermal = "dirichlet"
-temperature = 2.0
-heat_flux = -2e-3
-[[particle]]
-position = [32.0, 48.0]
-)";
-}
+std::string boxWithDisc() { return testing_boxes::heldHotDiscCase("live-heat"); }
 
 // Mean heat rate of body 0 over `steps` steps [T dx^2 / dt].
 double meanHeatRate(Simulation& sim, int steps) {
